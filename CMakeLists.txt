@@ -13,6 +13,25 @@ option(FOGCAL_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(FOGCAL_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(FOGCAL_WERROR "Treat warnings as errors" OFF)
 option(FOGCAL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FOGCAL_CCACHE "Use ccache as the compiler launcher when it is installed" ON)
+option(FOGCAL_PCH "Precompile the heavy third-party headers (Eigen, fmt, nlohmann, CLI11, gtest)" ON)
+
+# Build type "Asan": the sanitizer build at -O1 -g1 (fast to compile, line-level stack traces).
+set(CMAKE_CXX_FLAGS_ASAN "-O1 -g1" CACHE STRING "Flags of the Asan build type")
+set(CMAKE_EXE_LINKER_FLAGS_ASAN "" CACHE STRING "")
+set(CMAKE_SHARED_LINKER_FLAGS_ASAN "" CACHE STRING "")
+
+# ccache keyed on paths relative to the source tree, so that a fresh clone elsewhere on the same
+# machine hits the cache of an earlier one (CI clones anew every run). The cache itself lives in
+# ccache's default folder ($HOME/.cache/ccache), which outlives the clone.
+if(FOGCAL_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  find_program(FOGCAL_CCACHE_PROGRAM ccache)
+  if(FOGCAL_CCACHE_PROGRAM)
+    set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR}
+        CCACHE_NOHASHDIR=1 CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime
+        ${FOGCAL_CCACHE_PROGRAM})
+  endif()
+endif()
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
@@ -38,6 +57,26 @@ if(FOGCAL_SANITIZE)
   target_compile_definitions(fogcal_warnings INTERFACE EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
+# Precompiled headers: the third-party headers every translation unit parses. One PCH is built
+# per kind of target and reused by the others of that kind (same flags): libraries (position-
+# independent), test programs (+ GoogleTest) and the CLI (+ CLI11).
+set(FOGCAL_PCH_HEADERS <algorithm> <array> <cmath> <cstdint> <filesystem> <functional> <map>
+    <memory> <optional> <string> <string_view> <vector> <Eigen/Core> <Eigen/Dense>
+    <fmt/format.h> <nlohmann/json.hpp>)
+# fogcal_use_pch(target kind [extra headers...]): the first target of a kind builds the PCH.
+function(fogcal_use_pch target kind)
+  if(NOT FOGCAL_PCH)
+    return()
+  endif()
+  get_property(owner GLOBAL PROPERTY FOGCAL_PCH_OWNER_${kind})
+  if(owner)
+    target_precompile_headers(${target} REUSE_FROM ${owner})
+  else()
+    target_precompile_headers(${target} PRIVATE ${FOGCAL_PCH_HEADERS} ${ARGN})
+    set_property(GLOBAL PROPERTY FOGCAL_PCH_OWNER_${kind} ${target})
+  endif()
+endfunction()
+
 # The library: one concept per file, modules mirrored in include/fogcal/<module> and
 # src/<module>. Each module is its own static library (fogcal_<module>) so that a module and its
 # tests build without the rest; `fogcal::fogcal` is all of them.
@@ -57,6 +96,7 @@ function(fogcal_add_module name)
   target_link_libraries(fogcal_${name} PUBLIC ${ARG_PUBLIC_DEPS}
                         PRIVATE ${ARG_PRIVATE_DEPS} $<BUILD_INTERFACE:fogcal_warnings>)
   set_target_properties(fogcal_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME ${name})
+  fogcal_use_pch(fogcal_${name} library)
   set(FOGCAL_MODULES ${FOGCAL_MODULES} fogcal_${name} PARENT_SCOPE)
 endfunction()
 
@@ -79,6 +119,19 @@ add_subdirectory(apps/fogcal)
 if(FOGCAL_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  # The CI preset makes the formatting check one of the tests.
+  option(FOGCAL_FORMAT_CHECK "Add a test that fails when a source file is not clang-formatted" OFF)
+  if(FOGCAL_FORMAT_CHECK)
+    find_program(FOGCAL_CLANG_FORMAT clang-format REQUIRED)
+    file(GLOB_RECURSE FOGCAL_FORMATTED_SOURCES CONFIGURE_DEPENDS
+         ${PROJECT_SOURCE_DIR}/include/*.hpp ${PROJECT_SOURCE_DIR}/src/*.hpp
+         ${PROJECT_SOURCE_DIR}/src/*.cpp ${PROJECT_SOURCE_DIR}/apps/*.hpp
+         ${PROJECT_SOURCE_DIR}/apps/*.cpp ${PROJECT_SOURCE_DIR}/tests/*.hpp
+         ${PROJECT_SOURCE_DIR}/tests/*.cpp ${PROJECT_SOURCE_DIR}/bench/*.cpp
+         ${PROJECT_SOURCE_DIR}/examples/*.cpp)
+    add_test(NAME clang_format COMMAND ${FOGCAL_CLANG_FORMAT} --dry-run -Werror
+             ${FOGCAL_FORMATTED_SOURCES})
+  endif()
 endif()
 if(FOGCAL_BUILD_BENCH)
   add_subdirectory(bench)

@@ -403,7 +403,8 @@ std::string reproduction_markdown(const ReproduceResult& r) {
       if (s.name == "LM") best_k = 1e6 * std::abs(s.coefficients[Kgx] / r.now[Kgx] - 1.0);
     }
     add(fmt::format(
-        "8. **Recalibration from Earth rate cannot correct a tens-of-ppm scale-factor drift.** With the paper's "
+        "8. **Recalibration from Earth rate cannot correct a tens-of-ppm scale-factor drift.** "
+        "With the paper's "
         "sensor and a 24 x {:.0f} s schedule the scale-factor bound is ~{:.0f} ppm, larger than "
         "the drift it should correct (tens of ppm): here LM, the best of the estimators, lands "
         "{:.0f} ppm from the true Kgx. The recalibrated sets improve the biases (errors "

@@ -26,9 +26,9 @@
 #include <Eigen/Core>
 
 #include "fogcal/core/seed.hpp"
-#include "fogcal/optim/swarm_rng.hpp"
 #include "fogcal/optim/detail/run_tracker.hpp"
 #include "fogcal/optim/problem.hpp"
+#include "fogcal/optim/swarm_rng.hpp"
 
 namespace fogcal::optim {
 

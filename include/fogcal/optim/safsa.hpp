@@ -26,9 +26,9 @@
 #include <Eigen/Core>
 
 #include "fogcal/core/seed.hpp"
-#include "fogcal/optim/swarm_rng.hpp"
 #include "fogcal/optim/detail/run_tracker.hpp"
 #include "fogcal/optim/problem.hpp"
+#include "fogcal/optim/swarm_rng.hpp"
 
 namespace fogcal::optim {
 
@@ -82,8 +82,8 @@ struct Neighbourhood {
 /// Parameters of the current iteration (Visual, Step scaled), the RNG, the evaluation tracker
 /// and scratch buffers, so no behaviour allocates.
 struct Context {
-  Context(detail::RunTracker& tracker, SwarmRng& rng, double visual, double step, double crowd_factor,
-          int try_number);
+  Context(detail::RunTracker& tracker, SwarmRng& rng, double visual, double step,
+          double crowd_factor, int try_number);
 
   detail::RunTracker& tracker;
   SwarmRng& rng;

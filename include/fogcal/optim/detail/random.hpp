@@ -1,6 +1,6 @@
 /// @file
-/// Cheap uniform draws from the swarms' engine (SwarmRng, swarm_rng.hpp) for the swarms' inner loops. The
-/// random numbers are the optimisers' main cost per evaluation (one per dimension per
+/// Cheap uniform draws from the swarms' engine (SwarmRng, swarm_rng.hpp) for the swarms' inner
+/// loops. The random numbers are the optimisers' main cost per evaluation (one per dimension per
 /// candidate), so: no division (multiply by a power of two), and vector draws take two 32-bit
 /// uniforms from each 64-bit engine output. Deterministic for a given engine state.
 #pragma once
