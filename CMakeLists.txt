@@ -44,6 +44,9 @@ find_package(fmt REQUIRED)
 find_package(TBB REQUIRED)
 
 add_library(fogcal_warnings INTERFACE)
+# Every target gets fmt's usage requirements (FMT_SHARED): a precompiled header is only reused
+# by targets with identical definitions.
+target_link_libraries(fogcal_warnings INTERFACE fmt::fmt)
 target_compile_options(fogcal_warnings INTERFACE -Wall -Wextra -Wpedantic -Wno-deprecated-declarations
                        $<$<BOOL:${FOGCAL_WERROR}>:-Werror>)
 if(FOGCAL_SANITIZE)
@@ -101,11 +104,12 @@ function(fogcal_add_module name)
 endfunction()
 
 fogcal_add_module(core PUBLIC_DEPS Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE_DEPS fmt::fmt)
-fogcal_add_module(model PUBLIC_DEPS fogcal_core nlohmann_json::nlohmann_json PRIVATE_DEPS fmt::fmt)
+fogcal_add_module(geo PUBLIC_DEPS fogcal_core)
+fogcal_add_module(model PUBLIC_DEPS fogcal_geo nlohmann_json::nlohmann_json PRIVATE_DEPS fmt::fmt)
 fogcal_add_module(io PUBLIC_DEPS fogcal_model PRIVATE_DEPS fmt::fmt)
 fogcal_add_module(sim PUBLIC_DEPS fogcal_model fogcal_io PRIVATE_DEPS fmt::fmt)
 fogcal_add_module(optim PUBLIC_DEPS fogcal_core PRIVATE_DEPS Pagmo::pagmo Ceres::ceres fmt::fmt TBB::tbb)
-fogcal_add_module(nav PUBLIC_DEPS fogcal_model fogcal_io fogcal_sim PRIVATE_DEPS fmt::fmt TBB::tbb)
+fogcal_add_module(nav PUBLIC_DEPS fogcal_model fogcal_io PRIVATE_DEPS fmt::fmt TBB::tbb)
 fogcal_add_module(calib PUBLIC_DEPS fogcal_model fogcal_io fogcal_sim fogcal_optim
                   PRIVATE_DEPS Ceres::ceres fmt::fmt TBB::tbb)
 fogcal_add_module(report PUBLIC_DEPS fogcal_calib fogcal_nav fogcal_optim PRIVATE_DEPS fmt::fmt TBB::tbb)

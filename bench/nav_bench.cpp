@@ -3,8 +3,8 @@
 // (compensation + alignment + mechanisation).
 #include <benchmark/benchmark.h>
 
+#include "fogcal/geo/units.hpp"
 #include "fogcal/model/coefficients.hpp"
-#include "fogcal/model/units.hpp"
 #include "fogcal/nav/mechanisation.hpp"
 #include "fogcal/nav/navigate.hpp"
 #include "fogcal/sim/attitudes.hpp"

@@ -11,10 +11,11 @@
 
 #include <benchmark/benchmark.h>
 
+#include "fogcal/geo/earth.hpp"
+#include "fogcal/geo/units.hpp"
 #include "fogcal/model/coefficients.hpp"
 #include "fogcal/model/fog_model.hpp"
 #include "fogcal/model/indicator.hpp"
-#include "fogcal/model/units.hpp"
 #include "fogcal/optim/optimiser.hpp"
 
 namespace {
@@ -28,7 +29,7 @@ fogcal::OutputMatrix fog_outputs_24() {
     const double r = std::sqrt(1.0 - z * z);
     const double phi = 2.399963229728653 * k;
     const Eigen::Vector3d w =
-        fogcal::units::kEarthRateDph * Eigen::Vector3d(r * std::cos(phi), r * std::sin(phi), z);
+        fogcal::wgs84::kEarthRateDph * Eigen::Vector3d(r * std::cos(phi), r * std::sin(phi), z);
     N.row(k) = fogcal::fog_output(c, w).transpose();
   }
   return N;

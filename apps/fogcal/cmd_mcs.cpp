@@ -10,12 +10,12 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
-#include "fogcal/calib/mcs_report.hpp"
 #include "fogcal/calib/mcs_study.hpp"
-#include "fogcal/calib/progress_bar.hpp"
 #include "fogcal/core/error.hpp"
 #include "fogcal/core/output_file.hpp"
-#include "fogcal/io/gnuplot.hpp"
+#include "fogcal/report/figure.hpp"
+#include "fogcal/report/mcs_report.hpp"
+#include "fogcal/report/progress_bar.hpp"
 
 namespace fogcal::cli {
 
@@ -68,20 +68,20 @@ void run(const McsArgs& a, const CLI::App& sub) {
     if (!p.empty()) check_output_path(p, a.force);
   }
   if (!a.plots.empty()) {
-    if (!gnuplot_available()) throw_input_error("--plots", 0, "gnuplot is not on PATH");
+    if (!report::gnuplot_available()) throw_input_error("--plots", 0, "gnuplot is not on PATH");
     std::filesystem::create_directories(a.plots);
-    for (const auto& p : calib::mcs_figure_paths(a.plots, !o.trace_methods.empty())) {
+    for (const auto& p : report::mcs_figure_paths(a.plots, !o.trace_methods.empty())) {
       check_output_path(p, a.force);
     }
   }
 
-  std::unique_ptr<calib::ProgressBar> bar;
+  std::unique_ptr<report::ProgressBar> bar;
   std::string current;
   const calib::McsStudyResult r =
       calib::run_mcs_study(o, [&](const std::string& method, int done, int total) {
         if (method != current) {
           if (bar) std::fputs(bar->finish().c_str(), stderr);
-          bar = std::make_unique<calib::ProgressBar>(method);
+          bar = std::make_unique<report::ProgressBar>(method);
           current = method;
         }
         const std::string s = bar->update(done, total);
@@ -89,11 +89,11 @@ void run(const McsArgs& a, const CLI::App& sub) {
       });
   if (bar) std::fputs(bar->finish().c_str(), stderr);
 
-  const std::string table = calib::table3_markdown(r);
+  const std::string table = report::table3_markdown(r);
   fmt::print("{}", table);
-  if (!a.json.empty()) write_text_file(a.json, calib::mcs_study_json(r).dump(2) + "\n", a.force);
+  if (!a.json.empty()) write_text_file(a.json, report::mcs_study_json(r).dump(2) + "\n", a.force);
   if (!a.table.empty()) write_text_file(a.table, table, a.force);
-  if (!a.plots.empty()) calib::write_mcs_figures(r, a.plots, a.force);
+  if (!a.plots.empty()) report::write_mcs_figures(r, a.plots, a.force);
 }
 
 }  // namespace

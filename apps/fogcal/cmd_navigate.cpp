@@ -9,14 +9,14 @@
 
 #include "commands.hpp"
 #include "fogcal/core/output_file.hpp"
-#include "fogcal/io/gnuplot.hpp"
+#include "fogcal/geo/units.hpp"
 #include "fogcal/io/imu_csv.hpp"
 #include "fogcal/io/increments_text.hpp"
 #include "fogcal/io/psins_imu.hpp"
 #include "fogcal/io/reference_csv.hpp"
 #include "fogcal/model/coefficients.hpp"
-#include "fogcal/model/units.hpp"
 #include "fogcal/nav/navigate.hpp"
+#include "fogcal/report/nav_figures.hpp"
 
 namespace fogcal::cli {
 
@@ -54,22 +54,6 @@ RawImuLog load_imu(const NavigateArgs& a) {
   return raw_from_imu_log(read_increments_text(a.imu));
 }
 
-ReferenceLog to_reference(const nav::NavigateResult& r, const std::string& source) {
-  ReferenceLog t;
-  t.source = source;
-  t.vel_enu_mps.emplace();
-  t.attitude.emplace();
-  for (const auto& p : r.trajectory) {
-    t.t_s.push_back(p.t_s);
-    t.lat_deg.push_back(p.lat_deg);
-    t.lon_deg.push_back(p.lon_deg);
-    t.h_m.push_back(p.h_m);
-    t.vel_enu_mps->push_back(p.vel_enu_mps);
-    t.attitude->push_back(p.attitude);
-  }
-  return t;
-}
-
 void run(const NavigateArgs& a) {
   if (!a.out.empty()) check_output_path(a.out, a.force);
   if (!a.json.empty()) check_output_path(a.json, a.force);
@@ -84,7 +68,7 @@ void run(const NavigateArgs& a) {
   const RawImuLog log = load_imu(a);
   std::optional<Coefficients> c;
   if (!a.coefficients.empty()) c = read_coefficients(a.coefficients);
-  std::optional<ReferenceLog> ref;
+  std::optional<TrajectoryLog> ref;
   if (!a.reference.empty()) ref = read_reference_csv(a.reference);
   nav::NavigateOptions o;
   o.alignment.method = nav::alignment_method_from_string(a.align);
@@ -95,7 +79,7 @@ void run(const NavigateArgs& a) {
   if (!a.position.empty()) {
     if (a.position.size() != 3)
       throw CLI::ValidationError("--position", "expects LAT_DEG LON_DEG H_M");
-    o.initial_position = Eigen::Vector3d(a.position[0], a.position[1], a.position[2]);
+    o.initial_position = Geodetic::from_degrees(a.position[0], a.position[1], a.position[2]);
   }
   fmt::print("{}: {} samples at {} s, {}{}\n", a.imu, log.size(), log.dt_s,
              c ? "coefficients " + a.coefficients : std::string("no coefficients (identity)"),
@@ -103,7 +87,7 @@ void run(const NavigateArgs& a) {
   const nav::NavigateResult r = nav::navigate(log, c ? &*c : nullptr, o, ref ? &*ref : nullptr);
   fmt::print("{}\n{}\n", r.alignment.summary(), r.summary());
   if (!a.out.empty()) {
-    write_reference_csv(a.out, to_reference(r, a.imu), a.force);
+    write_reference_csv(a.out, r.trajectory, a.force);
     fmt::print("wrote {}\n", a.out);
   }
   if (!a.json.empty()) {
@@ -115,15 +99,15 @@ void run(const NavigateArgs& a) {
     fmt::print("wrote {}\n", a.json);
   }
   if (!a.plot.empty()) {
-    Figure f = nav::position_error_figure({a.coefficients.empty() ? "identity" : a.coefficients},
-                                          {&r.errors});
-    write_figure(f, stem, a.force);
+    report::Figure f = report::position_error_figure(
+        {a.coefficients.empty() ? "identity" : a.coefficients}, {&r.errors});
+    report::write_figure(f, stem, a.force);
     fmt::print("wrote {}.png\n", stem.string());
     if (ref) {
-      const Figure t = nav::trajectory_figure({"SINS"}, {&r.trajectory}, &*ref,
-                                              r.initial_position.x(), r.initial_position.y());
+      const report::Figure t =
+          report::trajectory_figure({"SINS"}, {&r.trajectory}, &*ref, r.initial_position);
       const std::filesystem::path ts = stem.string() + "_trajectory";
-      write_figure(t, ts, a.force);
+      report::write_figure(t, ts, a.force);
       fmt::print("wrote {}.png\n", ts.string());
     }
   }

@@ -19,14 +19,15 @@
 #include "fogcal/calib/mcs_study.hpp"
 #include "fogcal/calib/monte_carlo.hpp"
 #include "fogcal/calib/observability.hpp"
-#include "fogcal/calib/progress_bar.hpp"
 #include "fogcal/calib/three_phase.hpp"
 #include "fogcal/calib/turntable.hpp"
 #include "fogcal/core/error.hpp"
 #include "fogcal/core/output_file.hpp"
+#include "fogcal/geo/earth.hpp"
+#include "fogcal/geo/units.hpp"
 #include "fogcal/io/static_data.hpp"
 #include "fogcal/model/indicator.hpp"
-#include "fogcal/model/units.hpp"
+#include "fogcal/report/progress_bar.hpp"
 
 namespace fogcal::cli {
 
@@ -57,7 +58,7 @@ struct RecalibrateArgs {
 // (bit*h/deg for the paper's data, 1 for PSINS logs in deg/h).
 Coefficients default_preset(const StaticPositions& data) {
   const double mean_norm = data.N.rowwise().norm().mean();
-  return Coefficients::ideal(mean_norm / units::kEarthRateDph);
+  return Coefficients::ideal(mean_norm / wgs84::kEarthRateDph);
 }
 
 nlohmann::ordered_json coef_json(const std::array<double, kNumCoefficients>& v) {
@@ -100,7 +101,7 @@ void run(const RecalibrateArgs& a) {
   StaticPositions data = load_static_data(a.file);
   if (!std::isnan(a.lat_deg)) {
     require_in_range("--lat", a.lat_deg, -90.0, 90.0);
-    data.lat_deg = a.lat_deg;
+    data.site = Geodetic::from_degrees(a.lat_deg, 0.0);
   }
   const Coefficients preset = a.preset.empty() ? default_preset(data) : read_coefficients(a.preset);
   if (a.preset.empty()) {
@@ -205,7 +206,7 @@ void run(const RecalibrateArgs& a) {
     calib::MonteCarloOptions mo{a.runs, a.seed, a.threads};
     lm.check_observability = false;  // checked above on the full set
     const calib::Estimator est = calib::make_estimator(a.method, preset, tp, lm);
-    calib::ProgressBar bar(a.method);
+    report::ProgressBar bar(a.method);
     const calib::MonteCarloResult mc =
         calib::run_monte_carlo(src, est, mo, [&](int done, int total) {
           const std::string s = bar.update(done, total);

@@ -40,7 +40,7 @@ void run(const SimulateStaticArgs& a) {
   StaticSimOptions o;
   if (!a.truth.empty()) o.truth = read_coefficients(a.truth);
   o.attitudes = attitudes_from_spec(a.positions, derive_seed(a.seed, 0xA77));
-  o.lat_deg = a.lat_deg;
+  o.site = Geodetic::from_degrees(a.lat_deg, o.site.lon_deg(), o.site.h_m);
   o.dwell_s = a.dwell_s;
   o.rate_hz = a.rate_hz;
   o.seed = a.seed;
@@ -61,7 +61,7 @@ void run(const SimulateStaticArgs& a) {
     write_positions_csv(a.out, r.positions, a.force);
   }
   fmt::print("simulated {} positions at {:.4f} deg N, dwell {} s, seed {}{}\n", r.positions.size(),
-             o.lat_deg, o.dwell_s, o.seed,
+             o.site.lat_deg(), o.dwell_s, o.seed,
              a.samples ? fmt::format(", {} samples at {} Hz", r.samples->size(), o.rate_hz) : "");
   fmt::print("wrote {}\n", a.out);
 }

@@ -67,8 +67,11 @@ McsStudyOptions mcs_options_from_json(const nlohmann::json& j, std::string_view 
   const std::string src(source);
   if (j.contains("truth")) o.scenario.truth = coefficients_from_json(j["truth"], src + ": truth");
   if (j.contains("preset")) o.preset = coefficients_from_json(j["preset"], src + ": preset");
-  if (j.contains("lat_deg"))
-    o.scenario.lat_deg = require_number(j, "lat_deg", source).get<double>();
+  if (j.contains("lat_deg")) {
+    const Geodetic& s = o.scenario.site;
+    o.scenario.site = Geodetic::from_degrees(require_number(j, "lat_deg", source).get<double>(),
+                                             s.lon_deg(), s.h_m);
+  }
   if (j.contains("dwell_s"))
     o.scenario.dwell_s = require_number(j, "dwell_s", source).get<double>();
   if (j.contains("runs")) o.runs = require_number(j, "runs", source).get<int>();

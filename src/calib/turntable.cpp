@@ -6,12 +6,12 @@
 #include <Eigen/SVD>
 
 #include "fogcal/core/error.hpp"
-#include "fogcal/sim/attitudes.hpp"
+#include "fogcal/geo/earth.hpp"
 
 namespace fogcal::calib {
 
 void TurntableOptions::validate() const {
-  if (lat_deg) require_in_range("lat_deg", *lat_deg, -90.0, 90.0);
+  if (site) require_in_range("site.lat_deg", site->lat_deg(), -90.0, 90.0);
   require_in_range("rank_tolerance", rank_tolerance, 1e-16, 1e-2);
   for (std::size_t i = 0; i < rate_rows.size(); ++i) {
     if (!rate_rows[i].input_dph.allFinite() || !rate_rows[i].N.allFinite()) {
@@ -25,7 +25,7 @@ std::string TurntableResult::summary() const {
                      residual_rms, condition_number);
 }
 
-std::vector<Eigen::Vector3d> turntable_inputs_dph(const StaticPositions& data, double lat_deg) {
+std::vector<Eigen::Vector3d> turntable_inputs_dph(const StaticPositions& data, double lat_rad) {
   if (!data.attitudes || static_cast<int>(data.attitudes->size()) != data.size()) {
     throw_input_error("static data", 0,
                       "turntable calibration needs the attitude of every position "
@@ -33,15 +33,17 @@ std::vector<Eigen::Vector3d> turntable_inputs_dph(const StaticPositions& data, d
   }
   std::vector<Eigen::Vector3d> w;
   w.reserve(data.attitudes->size());
-  for (const Attitude& a : *data.attitudes) w.push_back(earth_rate_body_dph(a, lat_deg));
+  for (const Attitude& a : *data.attitudes) w.push_back(earth_rate_body_dph(a, lat_rad));
   return w;
 }
 
 TurntableResult calibrate_turntable(const StaticPositions& data, const TurntableOptions& options) {
   options.validate();
-  const std::optional<double> lat = options.lat_deg ? options.lat_deg : data.lat_deg;
-  if (!lat) throw_input_error("static data", 0, "turntable calibration needs the latitude");
-  const std::vector<Eigen::Vector3d> w = turntable_inputs_dph(data, *lat);
+  const std::optional<Geodetic> site = options.site ? options.site : data.site;
+  if (!site) {
+    throw_input_error("static data", 0, "turntable calibration needs the latitude (--lat DEG)");
+  }
+  const std::vector<Eigen::Vector3d> w = turntable_inputs_dph(data, site->lat_rad);
   const int m = data.size();
   const int rows = m + static_cast<int>(options.rate_rows.size());
   Eigen::MatrixXd H(rows, 4);

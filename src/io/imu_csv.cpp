@@ -10,7 +10,7 @@
 
 #include "fogcal/core/error.hpp"
 #include "fogcal/core/output_file.hpp"
-#include "fogcal/model/units.hpp"
+#include "fogcal/geo/units.hpp"
 
 namespace fogcal {
 
@@ -182,7 +182,7 @@ RawImuLog read_imu_csv(const std::filesystem::path& path) {
   const auto h = number("h_m");
   if (lat || lon) {
     if (!lat || !lon) throw_input_error(src, 1, "lat_deg and lon_deg go together");
-    log.pos0 = Eigen::Vector3d(*lat, *lon, h.value_or(0.0));
+    log.pos0 = Geodetic::from_degrees(*lat, *lon, h.value_or(0.0));
   }
   const auto roll = number("roll_deg");
   const auto pitch = number("pitch_deg");
@@ -286,8 +286,8 @@ void write_imu_csv(const std::filesystem::path& path, const RawImuLog& log, bool
                  to_string(log.kind), to_string(log.gyro_unit), to_string(log.accel_unit),
                  log.dt_s);
   if (log.pos0) {
-    fmt::format_to(out, " lat_deg={:.12g} lon_deg={:.12g} h_m={:.6g}", log.pos0->x(), log.pos0->y(),
-                   log.pos0->z());
+    fmt::format_to(out, " lat_deg={:.12g} lon_deg={:.12g} h_m={:.6g}", log.pos0->lat_deg(),
+                   log.pos0->lon_deg(), log.pos0->h_m);
   }
   if (log.att0) {
     fmt::format_to(out, " roll_deg={:.12g} pitch_deg={:.12g} yaw_deg={:.12g}", log.att0->roll_deg,
@@ -339,10 +339,7 @@ RawImuLog raw_from_imu_log(const ImuLog& log) {
   }
   r.source = log.source;
   r.pos0 = log.pos0;
-  if (log.att0_deg) {
-    // PSINS header order: pitch, roll, yaw.
-    r.att0 = Attitude{log.att0_deg->y(), log.att0_deg->x(), log.att0_deg->z()};
-  }
+  r.att0 = log.att0;
   r.vel0_enu = log.vel0_enu;
   return r;
 }

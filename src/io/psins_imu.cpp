@@ -7,7 +7,7 @@
 
 #include "fogcal/core/error.hpp"
 #include "fogcal/core/output_file.hpp"
-#include "fogcal/model/units.hpp"
+#include "fogcal/geo/units.hpp"
 
 namespace fogcal {
 
@@ -95,9 +95,10 @@ ImuLog read_psins_imu(const std::filesystem::path& path) {
   }
   if (rows.empty()) throw_input_error(src, line_no, "no samples after the header");
   log.dt_s = dt_ms * 1e-3;
-  log.att0_deg = Eigen::Vector3d(head[0][0], head[0][1], head[0][2]);
+  // Header row 1 is pitch, roll, yaw (PSINS order).
+  log.att0 = Attitude{head[0][1], head[0][0], head[0][2]};
   log.vel0_enu = Eigen::Vector3d(head[0][3], head[0][4], head[0][5]);
-  log.pos0 = Eigen::Vector3d(head[1][0], head[1][1], head[1][2]);
+  log.pos0 = Geodetic::from_degrees(head[1][0], head[1][1], head[1][2]);
   log.gravity_mps2 = g;
   const double t0 = head[1][3];
   const auto n = static_cast<Eigen::Index>(rows.size());
@@ -118,15 +119,15 @@ ImuLog read_psins_imu(const std::filesystem::path& path) {
 void write_psins_imu(const std::filesystem::path& path, const ImuLog& log, bool force) {
   const double g = log.gravity_mps2.value_or(9.780327);
   const double gs = 0.1, as = 125.0;
-  const Eigen::Vector3d att = log.att0_deg.value_or(Eigen::Vector3d::Zero());
+  const Attitude att = log.att0.value_or(Attitude{});
   const Eigen::Vector3d vel = log.vel0_enu.value_or(Eigen::Vector3d::Zero());
-  const Eigen::Vector3d pos = log.pos0.value_or(Eigen::Vector3d::Zero());
+  const Geodetic pos = log.pos0.value_or(Geodetic{});
   std::string out = "% PSINS-format IMU log written by fogcal\n";
-  out += fmt::format("{:.6f} {:.6f} {:.6f} {:.6f} {:.6f} {:.6f}\n", att[0], att[1], att[2], vel[0],
-                     vel[1], vel[2]);
+  out += fmt::format("{:.6f} {:.6f} {:.6f} {:.6f} {:.6f} {:.6f}\n", att.pitch_deg, att.roll_deg,
+                     att.yaw_deg, vel[0], vel[1], vel[2]);
   const double t0 = log.t_s.empty() ? 0.0 : log.t_s.front() - log.dt_s;
-  out += fmt::format("{:.8f} {:.8f} {:.3f} {:.8f} {:.8f} {:.6f}\n", pos[0], pos[1], pos[2], t0,
-                     log.dt_s * 1e3, g);
+  out += fmt::format("{:.8f} {:.8f} {:.3f} {:.8f} {:.8f} {:.6f}\n", pos.lat_deg(), pos.lon_deg(),
+                     pos.h_m, t0, log.dt_s * 1e3, g);
   out += fmt::format("{} {} {} {} {} {}\n", gs, gs, gs, as, as, as);
   // Rounding carries the remainder to the next sample so that integrated angles stay exact.
   Eigen::Vector3d carry_g = Eigen::Vector3d::Zero(), carry_a = Eigen::Vector3d::Zero();

@@ -6,10 +6,10 @@
 #include <fmt/format.h>
 
 #include "fogcal/core/error.hpp"
+#include "fogcal/geo/units.hpp"
 #include "fogcal/io/positions_csv.hpp"
 #include "fogcal/io/psins_imu.hpp"
 #include "fogcal/io/samples_csv.hpp"
-#include "fogcal/model/units.hpp"
 
 namespace fogcal {
 
@@ -48,7 +48,7 @@ StaticPositions load_static_data(const std::filesystem::path& path, const Static
       s.t_s = imu.t_s;
       s.N = (imu.dtheta_rad.transpose() / (imu.dt_s * units::kDph));  // deg/h
       p = positions_from_samples(s, o.segments);
-      if (imu.pos0) p.lat_deg = (*imu.pos0)[0];
+      p.site = imu.pos0;
       break;
     }
   }

@@ -33,7 +33,7 @@ DeviationSums deviation_sums(const double* p, const OutputMatrix& N, bool shifte
   const double* x = N.col(0).data();
   const double* y = N.col(1).data();
   const double* z = N.col(2).data();
-  const double wie2 = units::kEarthRateDph * units::kEarthRateDph;
+  const double wie2 = wgs84::kEarthRateDph * wgs84::kEarthRateDph;
   DeviationSums s;
   if (shifted && n > 0) {
     const double N0[3] = {x[0], y[0], z[0]};

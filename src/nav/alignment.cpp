@@ -5,10 +5,9 @@
 #include <fmt/format.h>
 
 #include "fogcal/core/error.hpp"
-#include "fogcal/model/units.hpp"
-#include "fogcal/nav/earth.hpp"
+#include "fogcal/geo/earth.hpp"
+#include "fogcal/geo/units.hpp"
 #include "fogcal/nav/mechanisation.hpp"
-#include "fogcal/sim/attitudes.hpp"
 
 namespace fogcal::nav {
 
@@ -84,15 +83,9 @@ namespace {
 using Mat6 = Eigen::Matrix<double, 6, 6>;
 using Vec6 = Eigen::Matrix<double, 6, 1>;
 
-Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d m;
-  m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-  return m;
-}
-
 // Zero-velocity Kalman filter over samples [begin, end) from attitude q (at `begin`).
 Eigen::Quaterniond fine_alignment(const ImuLog& log, std::size_t begin, std::size_t end,
-                                  const Eigen::Quaterniond& q0, const Eigen::Vector3d& pos,
+                                  const Eigen::Quaterniond& q0, const Geodetic& pos,
                                   const AlignmentOptions& o) {
   const EarthPoint e = earth_point(pos, Eigen::Vector3d::Zero());
   const Eigen::Vector3d g_n(0.0, 0.0, -e.g_mps2);
@@ -158,7 +151,7 @@ Eigen::Quaterniond fine_alignment(const ImuLog& log, std::size_t begin, std::siz
 
 // Inertial-frame coarse alignment over samples [0, end).
 Eigen::Quaterniond inertial_frame_alignment(const ImuLog& log, std::size_t end,
-                                            const Eigen::Vector3d& pos) {
+                                            const Geodetic& pos) {
   const EarthPoint e = earth_point(pos, Eigen::Vector3d::Zero());
   const Eigen::Vector3d axis = e.w_ie_n.normalized();
   const Eigen::Vector3d f_n(0.0, 0.0, e.g_mps2);
@@ -197,7 +190,7 @@ Eigen::Quaterniond inertial_frame_alignment(const ImuLog& log, std::size_t end,
 
 }  // namespace
 
-AlignmentResult align(const ImuLog& log, const Eigen::Vector3d& pos, const AlignmentOptions& o,
+AlignmentResult align(const ImuLog& log, const Geodetic& pos, const AlignmentOptions& o,
                       const std::optional<Attitude>& reference_attitude) {
   o.validate();
   AlignmentResult res;
@@ -241,7 +234,7 @@ AlignmentResult align(const ImuLog& log, const Eigen::Vector3d& pos, const Align
       break;
     case AlignmentMethod::static_coarse:
       q = Eigen::Quaterniond(
-          coarse_alignment(res.mean_specific_force_mps2, res.mean_rate_rads, pos.x()));
+          coarse_alignment(res.mean_specific_force_mps2, res.mean_rate_rads, pos.lat_rad));
       break;
     case AlignmentMethod::static_fine: {
       const std::size_t nc = std::max<std::size_t>(
@@ -251,7 +244,7 @@ AlignmentResult align(const ImuLog& log, const Eigen::Vector3d& pos, const Align
           log.dv_mps.leftCols(static_cast<Eigen::Index>(nc)).rowwise().sum() / tc;
       const Eigen::Vector3d w =
           log.dtheta_rad.leftCols(static_cast<Eigen::Index>(nc)).rowwise().sum() / tc;
-      q = Eigen::Quaterniond(coarse_alignment(f, w, pos.x()));
+      q = Eigen::Quaterniond(coarse_alignment(f, w, pos.lat_rad));
       q = fine_alignment(log, nc, n, q, pos, o);
       break;
     }

@@ -17,9 +17,9 @@ Mechanisation::Mechanisation(const NavState& initial, const MechanisationOptions
   s_.q_bn.normalize();
   prev_vel_ = s_.vel_enu_mps;
   prev_pos_ = s_.pos;
-  h_ref_ = std::isnan(opt_.reference_height_m) ? s_.pos.z() : opt_.reference_height_m;
+  h_ref_ = std::isnan(opt_.reference_height_m) ? s_.pos.h_m : opt_.reference_height_m;
   if (opt_.vertical == VerticalChannel::fixed_height) {
-    s_.pos.z() = h_ref_;
+    s_.pos.h_m = h_ref_;
     s_.vel_enu_mps.z() = 0.0;
     prev_pos_ = s_.pos;
     prev_vel_ = s_.vel_enu_mps;
@@ -46,7 +46,9 @@ void Mechanisation::update_body_attitude(Eigen::Quaterniond& q, const Eigen::Vec
 void Mechanisation::update(const Eigen::Vector3d& dtheta, const Eigen::Vector3d& dv, double dt) {
   // Midpoint extrapolation of velocity and position from the last two states.
   const Eigen::Vector3d vel_mid = 1.5 * s_.vel_enu_mps - 0.5 * prev_vel_;
-  const Eigen::Vector3d pos_mid = 1.5 * s_.pos - 0.5 * prev_pos_;
+  const Geodetic pos_mid{1.5 * s_.pos.lat_rad - 0.5 * prev_pos_.lat_rad,
+                         1.5 * s_.pos.lon_rad - 0.5 * prev_pos_.lon_rad,
+                         1.5 * s_.pos.h_m - 0.5 * prev_pos_.h_m};
   const EarthPoint e = earth_point(pos_mid, vel_mid);
   const Eigen::Vector3d zeta = e.w_in_n() * dt;
 
@@ -68,22 +70,22 @@ void Mechanisation::update(const Eigen::Vector3d& dtheta, const Eigen::Vector3d&
     case VerticalChannel::damped: {
       const double k1 = 2.0 / opt_.vertical_tau_s;
       const double k2 = 1.0 / (opt_.vertical_tau_s * opt_.vertical_tau_s);
-      const double dh = s_.pos.z() - h_ref_;
+      const double dh = s_.pos.h_m - h_ref_;
       vel_new.z() -= k2 * dh * dt;
-      h_new = s_.pos.z() + (0.5 * (s_.vel_enu_mps.z() + vel_new.z()) - k1 * dh) * dt;
+      h_new = s_.pos.h_m + (0.5 * (s_.vel_enu_mps.z() + vel_new.z()) - k1 * dh) * dt;
       break;
     }
     case VerticalChannel::free_inertial:
-      h_new = s_.pos.z() + 0.5 * (s_.vel_enu_mps.z() + vel_new.z()) * dt;
+      h_new = s_.pos.h_m + 0.5 * (s_.vel_enu_mps.z() + vel_new.z()) * dt;
       break;
   }
 
   // Position: trapezoidal integration with the midpoint radii.
   const Eigen::Vector3d vel_avg = 0.5 * (s_.vel_enu_mps + vel_new);
   prev_pos_ = s_.pos;
-  s_.pos.x() += vel_avg.y() / e.rm_h * dt;
-  s_.pos.y() += vel_avg.x() / (e.rn_h * e.cos_lat) * dt;
-  s_.pos.z() = h_new;
+  s_.pos.lat_rad += vel_avg.y() / e.rm_h * dt;
+  s_.pos.lon_rad += vel_avg.x() / (e.rn_h * e.cos_lat) * dt;
+  s_.pos.h_m = h_new;
 
   // Attitude: body rotation with the coning term, navigation-frame rotation by -zeta.
   const Eigen::Vector3d phi = opt_.coning ? coning_rotation_vector(prev_dtheta_, dtheta) : dtheta;

@@ -8,13 +8,10 @@
 #include <nlohmann/json.hpp>
 
 #include "fogcal/core/error.hpp"
+#include "fogcal/geo/units.hpp"
 #include "fogcal/model/fog_model.hpp"
-#include "fogcal/model/units.hpp"
-#include "fogcal/sim/attitudes.hpp"
 
 namespace fogcal::nav {
-
-using units::kDeg;
 
 void NavigateOptions::validate() const {
   alignment.validate();
@@ -22,9 +19,9 @@ void NavigateOptions::validate() const {
   require_positive("output_interval_s", output_interval_s);
   require_in_range("max_duration_s", max_duration_s, 0.0, 1e9);
   if (initial_position) {
-    require_in_range("initial_position.lat_deg", initial_position->x(), -89.9, 89.9);
-    require_in_range("initial_position.lon_deg", initial_position->y(), -360.0, 360.0);
-    require_in_range("initial_position.h_m", initial_position->z(), -1e4, 1e5);
+    require_in_range("initial_position.lat_deg", initial_position->lat_deg(), -89.9, 89.9);
+    require_in_range("initial_position.lon_deg", initial_position->lon_deg(), -360.0, 360.0);
+    require_in_range("initial_position.h_m", initial_position->h_m, -1e4, 1e5);
   }
 }
 
@@ -45,9 +42,9 @@ nlohmann::json summary_json(const NavigateResult& r) {
                     {"yaw_deg", r.alignment.attitude.yaw_deg},
                     {"lat_est_deg", r.alignment.lat_est_deg},
                     {"samples", r.alignment.samples}};
-  j["initial_position"] = {{"lat_deg", r.initial_position.x()},
-                           {"lon_deg", r.initial_position.y()},
-                           {"h_m", r.initial_position.z()}};
+  j["initial_position"] = {{"lat_deg", r.initial_position.lat_deg()},
+                           {"lon_deg", r.initial_position.lon_deg()},
+                           {"h_m", r.initial_position.h_m}};
   j["duration_s"] = r.duration_s;
   j["samples"] = r.samples;
   j["final_position_error_m"] = r.errors.final_m;
@@ -137,10 +134,10 @@ class SiSource {
 
 template <typename Source>
 NavigateResult run(const Source& src, const std::string& source_name,
-                   const std::optional<Eigen::Vector3d>& header_pos,
+                   const std::optional<Geodetic>& header_pos,
                    const std::optional<Attitude>& header_att,
                    const std::optional<Eigen::Vector3d>& header_vel, const NavigateOptions& opt,
-                   const ReferenceLog* ref) {
+                   const TrajectoryLog* ref) {
   const auto wall0 = std::chrono::steady_clock::now();
   opt.validate();
   if (src.size() < 2) throw_input_error(source_name, 0, "too few samples to navigate");
@@ -151,15 +148,14 @@ NavigateResult run(const Source& src, const std::string& source_name,
     res.initial_position = *opt.initial_position;
   } else if (header_pos) {
     res.initial_position = *header_pos;
-  } else if (ref != nullptr && ref->size() > 0) {
+  } else if (ref != nullptr && !ref->empty()) {
     res.initial_position = ref->position_at(t_first);
   } else {
     throw_option_error("initial_position", fmt::format("'{}' states no position: give one "
                                                        "(--position LAT LON H) or a reference",
                                                        source_name));
   }
-  const Eigen::Vector3d pos0(res.initial_position.x() * kDeg, res.initial_position.y() * kDeg,
-                             res.initial_position.z());
+  const Geodetic& pos0 = res.initial_position;
 
   // Alignment on the compensated window.
   // The alignment window (for the reference method only the latitude-from-sensors estimate
@@ -179,7 +175,7 @@ NavigateResult run(const Source& src, const std::string& source_name,
     win.dv_mps.col(static_cast<Eigen::Index>(k)) = b;
   }
   std::optional<Attitude> ref_att = opt.reference_attitude;
-  if (!ref_att && ref != nullptr && ref->attitude) ref_att = ref->attitude_at(t_first);
+  if (!ref_att && ref != nullptr && ref->has_attitude()) ref_att = ref->attitude_at(t_first);
   if (!ref_att) ref_att = header_att;
   res.alignment = align(win, pos0, opt.alignment, ref_att);
 
@@ -189,27 +185,16 @@ NavigateResult run(const Source& src, const std::string& source_name,
   s.q_bn = res.alignment.q_bn;
   s.pos = pos0;
   if (opt.alignment.method == AlignmentMethod::reference) {
-    if (ref != nullptr && ref->vel_enu_mps && ref->size() > 1) {
-      // Velocity from the reference at the start (linear interpolation of neighbours).
-      std::size_t i = 0;
-      while (i + 2 < ref->size() && ref->t_s[i + 1] < t_first) ++i;
-      const double w =
-          std::clamp((t_first - ref->t_s[i]) / (ref->t_s[i + 1] - ref->t_s[i]), 0.0, 1.0);
-      s.vel_enu_mps = (1 - w) * (*ref->vel_enu_mps)[i] + w * (*ref->vel_enu_mps)[i + 1];
+    if (ref != nullptr && ref->has_velocity() && ref->size() > 1) {
+      s.vel_enu_mps = ref->velocity_at(t_first);  // the reference at the start
     } else if (header_vel) {
       s.vel_enu_mps = *header_vel;
     }
   }
   Mechanisation mech(s, opt.mechanisation);
+  res.trajectory = TrajectoryLog(source_name, true, true);
   auto record = [&](const NavState& st) {
-    NavPoint p;
-    p.t_s = st.t_s;
-    p.lat_deg = st.pos.x() / kDeg;
-    p.lon_deg = st.pos.y() / kDeg;
-    p.h_m = st.pos.z();
-    p.vel_enu_mps = st.vel_enu_mps;
-    p.attitude = attitude_from_dcm(st.q_bn.toRotationMatrix());
-    res.trajectory.push_back(p);
+    res.trajectory.append({st.t_s, st.pos, st.vel_enu_mps, attitude_from_quaternion(st.q_bn)});
   };
   record(mech.state());
   const std::size_t begin = res.alignment.samples;
@@ -229,12 +214,11 @@ NavigateResult run(const Source& src, const std::string& source_name,
   }
   res.samples = end - begin;
   res.duration_s = mech.state().t_s - s.t_s;
-  if (ref != nullptr && ref->size() > 0) {
+  if (ref != nullptr && !ref->empty()) {
     res.errors = position_errors(res.trajectory, *ref);
-    res.error_reference = ref->source.empty() ? "reference" : ref->source;
+    res.error_reference = ref->source().empty() ? "reference" : ref->source();
   } else {
-    res.errors =
-        position_errors(res.trajectory, res.initial_position.x(), res.initial_position.y());
+    res.errors = position_errors(res.trajectory, res.initial_position);
     res.error_reference = "start position";
   }
   res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
@@ -252,8 +236,7 @@ ImuLog compensate_log(const RawImuLog& log, const Coefficients* gyro, std::size_
   out.source = log.source;
   out.dt_s = log.dt_s;
   out.pos0 = log.pos0;
-  if (log.att0)
-    out.att0_deg = Eigen::Vector3d(log.att0->pitch_deg, log.att0->roll_deg, log.att0->yaw_deg);
+  out.att0 = log.att0;
   out.vel0_enu = log.vel0_enu;
   const auto n = static_cast<Eigen::Index>(end - begin);
   out.t_s.assign(log.t_s.begin() + static_cast<std::ptrdiff_t>(begin),
@@ -270,23 +253,21 @@ ImuLog compensate_log(const RawImuLog& log, const Coefficients* gyro, std::size_
 }
 
 NavigateResult navigate(const RawImuLog& log, const Coefficients* gyro,
-                        const NavigateOptions& options, const ReferenceLog* reference) {
+                        const NavigateOptions& options, const TrajectoryLog* reference) {
   const RawSource src(log, gyro);
   return run(src, log.source, log.pos0, log.att0, log.vel0_enu, options, reference);
 }
 
 NavigateResult navigate(const ImuLog& log, const NavigateOptions& options,
-                        const ReferenceLog* reference) {
+                        const TrajectoryLog* reference) {
   const SiSource src(log);
-  std::optional<Attitude> att;
-  if (log.att0_deg) att = Attitude{log.att0_deg->y(), log.att0_deg->x(), log.att0_deg->z()};
-  return run(src, log.source, log.pos0, att, log.vel0_enu, options, reference);
+  return run(src, log.source, log.pos0, log.att0, log.vel0_enu, options, reference);
 }
 
 std::vector<NavigateResult> navigate_each(const RawImuLog& log,
                                           const std::vector<Coefficients>& sets,
                                           const NavigateOptions& options,
-                                          const ReferenceLog* reference) {
+                                          const TrajectoryLog* reference) {
   options.validate();
   std::vector<NavigateResult> out(sets.size());
   tbb::parallel_for(std::size_t{0}, sets.size(),

@@ -118,7 +118,7 @@ ReproduceResult run_reproduction(const ReproduceOptions& o, const ReproduceProgr
     e.name = preset;
     e.rate_hz = spec.rate_hz;
     e.attitude = spec.initial;
-    e.lat_deg = spec.lat_deg;
+    e.site = spec.origin;
     for (int noisy = 1; noisy >= 0; --noisy) {
       ImuSimOptions sim = noisy ? ImuSimOptions{} : ImuSimOptions::noise_free(r.now);
       sim.now = r.now;
@@ -126,7 +126,7 @@ ReproduceResult run_reproduction(const ReproduceOptions& o, const ReproduceProgr
       sim.seed = derive_seed(o.seed, stream);
       const ImuSimResult log = simulate_imu(spec, sim);
       if (noisy) e.reference = log.gnss;
-      const ReferenceLog* ref = sim.gnss.enabled ? &log.gnss : nullptr;
+      const TrajectoryLog* ref = sim.gnss.enabled ? &log.gnss : nullptr;
       (noisy ? e.runs : e.runs_noise_free) = nav::navigate_each(log.imu, sets, nav, ref);
       report(preset + " navigation", noisy ? 0.5 : 1.0);
     }

@@ -6,15 +6,16 @@
 #include <nlohmann/json.hpp>
 
 #include "fogcal/calib/gauge.hpp"
-#include "fogcal/calib/mcs_report.hpp"
 #include "fogcal/core/error.hpp"
 #include "fogcal/core/output_file.hpp"
-#include "fogcal/io/gnuplot.hpp"
+#include "fogcal/geo/earth.hpp"
+#include "fogcal/geo/units.hpp"
 #include "fogcal/model/fog_model.hpp"
-#include "fogcal/model/units.hpp"
+#include "fogcal/report/figure.hpp"
+#include "fogcal/report/mcs_report.hpp"
+#include "fogcal/report/nav_figures.hpp"
 #include "fogcal/report/paper_values.hpp"
 #include "fogcal/report/reproduce.hpp"
-#include "fogcal/sim/attitudes.hpp"
 
 namespace fogcal::report {
 
@@ -32,17 +33,17 @@ const calib::McsMethodResult* find_method(const calib::McsStudyResult& r, std::s
 // Residual rate error (deg/h, ENU) that a coefficient set leaves on a static triad at attitude
 // `att` whose true coefficients are `now`.
 Eigen::Vector3d residual_rate_enu_dph(const Coefficients& used, const Coefficients& now,
-                                      const Attitude& att, double lat_deg) {
+                                      const Attitude& att, double lat_rad) {
   const Eigen::Matrix3d c_bn = dcm_from_attitude(att);
-  const Eigen::Vector3d w_b = c_bn.transpose() * earth_rate_enu_dph(lat_deg);
+  const Eigen::Vector3d w_b = c_bn.transpose() * earth_rate_enu_dph(lat_rad);
   return c_bn * (compensate(used, fog_output(now, w_b)) - w_b);
 }
 
 // Linear error model of navigation.md: a self-aligned static run absorbs the east component
 // into heading; the polar-axis component (north cos L + up sin L) drives a position error that
 // grows ~ R * dw_polar * t.
-double polar_component_dph(const Eigen::Vector3d& d_enu, double lat_deg) {
-  const double l = lat_deg * units::kDeg;
+double polar_component_dph(const Eigen::Vector3d& d_enu, double lat_rad) {
+  const double l = lat_rad;
   return d_enu.y() * std::cos(l) + d_enu.z() * std::sin(l);
 }
 
@@ -53,7 +54,7 @@ std::string sci(double v) {
 }  // namespace
 
 std::vector<fs::path> reproduction_outputs(const fs::path& dir) {
-  std::vector<fs::path> out = calib::mcs_figure_paths(dir, true);
+  std::vector<fs::path> out = mcs_figure_paths(dir, true);
   for (const char* stem : {"fig6_static_error", "fig7_lake_trajectories"}) {
     for (const char* ext : {".csv", ".gp", ".png"}) out.push_back(dir / (std::string(stem) + ext));
   }
@@ -68,7 +69,7 @@ nlohmann::ordered_json reproduction_json(const ReproduceResult& r) {
   j["runs"] = r.table3.runs;
   j["quick"] = r.options.quick;
   j["wall_s"] = r.wall_s;
-  j["table3"] = calib::mcs_study_json(r.table3);
+  j["table3"] = mcs_study_json(r.table3);
   auto f4 = nlohmann::ordered_json::object();
   for (const auto& t : r.table3.traces) {
     auto rows = nlohmann::ordered_json::array();
@@ -105,7 +106,7 @@ nlohmann::ordered_json reproduction_json(const ReproduceResult& r) {
   t5["rate_hz"] = r.static24h.rate_hz;
   t5["wall_s"] = r.static24h.wall_s;
   auto t5rows = nlohmann::ordered_json::array();
-  const double lat = r.static24h.lat_deg;
+  const double lat = r.static24h.site.lat_rad;
   for (std::size_t i = 0; i < r.sets.size(); ++i) {
     const auto& n = r.static24h.runs[i];
     const double polar = polar_component_dph(
@@ -147,7 +148,7 @@ nlohmann::ordered_json reproduction_json(const ReproduceResult& r) {
   t6["rows"] = t6rows;
   j["table6"] = t6;
   j["scenario"] = {
-      {"lat_deg", r.table3.scenario.lat_deg},
+      {"lat_deg", r.table3.scenario.site.lat_deg()},
       {"dwell_s", r.table3.scenario.dwell_s},
       {"positions", r.table3.scenario.attitudes.empty() ? 24 : r.table3.scenario.attitudes.size()},
       {"arw_deg_rth", r.table3.scenario.noise.arw_deg_rth},
@@ -175,7 +176,7 @@ std::string reproduction_markdown(const ReproduceResult& r) {
       "ppm); truth = the preset column of Table 3; {} Monte Carlo runs; indicator "
       "`{}`.\n\n",
       t3.scenario.attitudes.empty() ? 24 : static_cast<int>(t3.scenario.attitudes.size()),
-      t3.scenario.lat_deg, t3.scenario.dwell_s, t3.scenario.noise.arw_deg_rth,
+      t3.scenario.site.lat_deg(), t3.scenario.dwell_s, t3.scenario.noise.arw_deg_rth,
       t3.scenario.noise.bias_instability_dph, t3.scenario.noise.bias_corr_s,
       t3.scenario.noise.sf_jitter_ppm, t3.runs, to_string(t3.indicator)));
 
@@ -258,7 +259,7 @@ std::string reproduction_markdown(const ReproduceResult& r) {
       paper::kFigure4SafsaFinal));
 
   // --- Navigation sets.
-  const double lat = r.static24h.lat_deg;
+  const double lat = r.static24h.site.lat_rad;
   const Attitude& bench = r.static24h.attitude;
   add("## Coefficient sets judged by navigation\n\n");
   add("The triad's coefficients drifted from the turntable presets (\"now\" = presets + scale "
@@ -429,7 +430,7 @@ void write_reproduction(const ReproduceResult& r, const fs::path& dir, bool forc
   fs::create_directories(dir, ec);
   if (ec) throw_input_error(dir.string(), 0, "cannot create the output folder");
   for (const auto& p : reproduction_outputs(dir)) check_output_path(p, force);
-  calib::write_mcs_figures(r.table3, dir, force);
+  write_mcs_figures(r.table3, dir, force);
   {
     std::vector<std::string> names;
     std::vector<const nav::PositionErrors*> errs;
@@ -437,19 +438,19 @@ void write_reproduction(const ReproduceResult& r, const fs::path& dir, bool forc
       names.push_back(r.sets[i].name);
       errs.push_back(&r.static24h.runs[i].errors);
     }
-    Figure f = nav::position_error_figure(names, errs);
+    Figure f = position_error_figure(names, errs);
     f.title = "Fig. 6 - static positioning error (paper eq. 15)";
     write_figure(f, dir / "fig6_static_error", force);
   }
   {
     std::vector<std::string> names;
-    std::vector<const std::vector<nav::NavPoint>*> runs;
+    std::vector<const TrajectoryLog*> runs;
     for (std::size_t i = 0; i < r.sets.size(); ++i) {
       names.push_back(r.sets[i].name);
       runs.push_back(&r.lake.runs[i].trajectory);
     }
-    const Eigen::Vector3d p0 = r.lake.runs.front().initial_position;
-    Figure f = nav::trajectory_figure(names, runs, &r.lake.reference, p0[0], p0[1]);
+    Figure f =
+        trajectory_figure(names, runs, &r.lake.reference, r.lake.runs.front().initial_position);
     f.title = "Fig. 7 - lake run: trajectories against DGPS";
     write_figure(f, dir / "fig7_lake_trajectories", force);
   }

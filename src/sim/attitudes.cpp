@@ -9,34 +9,10 @@
 
 #include "fogcal/core/error.hpp"
 #include "fogcal/core/seed.hpp"
+#include "fogcal/geo/units.hpp"
 #include "fogcal/io/csv_reader.hpp"
-#include "fogcal/model/units.hpp"
 
 namespace fogcal {
-
-using units::kDeg;
-
-Eigen::Matrix3d dcm_from_attitude(const Attitude& a) {
-  const double r = a.roll_deg * kDeg, p = a.pitch_deg * kDeg, y = a.yaw_deg * kDeg;
-  const Eigen::Matrix3d rz = Eigen::AngleAxisd(y, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  const Eigen::Matrix3d rx = Eigen::AngleAxisd(p, Eigen::Vector3d::UnitX()).toRotationMatrix();
-  const Eigen::Matrix3d ry = Eigen::AngleAxisd(r, Eigen::Vector3d::UnitY()).toRotationMatrix();
-  return rz * rx * ry;
-}
-
-Attitude attitude_from_dcm(const Eigen::Matrix3d& c) {
-  Attitude a;
-  const double s = std::clamp(c(2, 1), -1.0, 1.0);
-  a.pitch_deg = std::asin(s) / kDeg;
-  if (std::abs(s) < 1.0 - 1e-12) {
-    a.roll_deg = std::atan2(-c(2, 0), c(2, 2)) / kDeg;
-    a.yaw_deg = std::atan2(-c(0, 1), c(1, 1)) / kDeg;
-  } else {  // gimbal lock: roll and yaw combine; put it all in yaw
-    a.roll_deg = 0.0;
-    a.yaw_deg = std::atan2(c(1, 0), c(0, 0)) / kDeg;
-  }
-  return a;
-}
 
 namespace {
 
@@ -97,15 +73,6 @@ std::vector<Attitude> attitudes_from_spec(std::string_view spec, std::uint64_t s
     return random_attitudes(static_cast<int>(n), seed);
   }
   return read_attitudes_csv(std::filesystem::path(std::string(spec)));
-}
-
-Eigen::Vector3d earth_rate_enu_dph(double lat_deg) {
-  const double l = lat_deg * kDeg;
-  return {0.0, units::kEarthRateDph * std::cos(l), units::kEarthRateDph * std::sin(l)};
-}
-
-Eigen::Vector3d earth_rate_body_dph(const Attitude& a, double lat_deg) {
-  return dcm_from_attitude(a).transpose() * earth_rate_enu_dph(lat_deg);
 }
 
 }  // namespace fogcal

@@ -6,9 +6,9 @@
 
 #include "fogcal/core/error.hpp"
 #include "fogcal/core/seed.hpp"
+#include "fogcal/geo/earth.hpp"
+#include "fogcal/geo/units.hpp"
 #include "fogcal/model/fog_model.hpp"
-#include "fogcal/model/units.hpp"
-#include "fogcal/nav/earth.hpp"
 
 namespace fogcal {
 
@@ -58,15 +58,8 @@ namespace {
 
 // Every `interval_s` on the sample grid (and at the end), appends the truth.
 struct TruthRecorder {
-  ReferenceLog* log;
-  void record(const TruthSample& s) {
-    log->t_s.push_back(s.t_s);
-    log->lat_deg.push_back(s.pos.x() / kDeg);
-    log->lon_deg.push_back(s.pos.y() / kDeg);
-    log->h_m.push_back(s.pos.z());
-    log->vel_enu_mps->push_back(s.vel_enu_mps);
-    log->attitude->push_back(s.attitude);
-  }
+  TrajectoryLog* log;
+  void record(const TruthSample& s) { log->append({s.t_s, s.pos, s.vel_enu_mps, s.attitude}); }
 };
 
 std::size_t steps_for(double interval_s, double dt_s) {
@@ -75,16 +68,14 @@ std::size_t steps_for(double interval_s, double dt_s) {
 
 // Runs the generator, calling sample(k, t_end, dtheta, dv) per sample and keeping the truth.
 template <typename Fn>
-void run_trajectory(const TrajectorySpec& spec, ReferenceLog* truth, double truth_interval_s,
+void run_trajectory(const TrajectorySpec& spec, TrajectoryLog* truth, double truth_interval_s,
                     Fn&& sample) {
   TrajectoryGenerator gen(spec);
   const std::size_t n = gen.samples();
   std::size_t every = steps_for(truth_interval_s, gen.dt_s());
   TruthRecorder rec{truth};
   if (truth != nullptr) {
-    truth->vel_enu_mps.emplace();
-    truth->attitude.emplace();
-    truth->source = "truth:" + spec.name;
+    *truth = TrajectoryLog("truth:" + spec.name, true, true);
     rec.record(gen.truth());
   }
   Eigen::Vector3d dth;
@@ -98,7 +89,7 @@ void run_trajectory(const TrajectorySpec& spec, ReferenceLog* truth, double trut
 
 }  // namespace
 
-ImuLog simulate_ideal_increments(const TrajectorySpec& spec, ReferenceLog* truth,
+ImuLog simulate_ideal_increments(const TrajectorySpec& spec, TrajectoryLog* truth,
                                  double truth_interval_s) {
   spec.validate();
   ImuLog log;
@@ -108,9 +99,8 @@ ImuLog simulate_ideal_increments(const TrajectorySpec& spec, ReferenceLog* truth
   log.dtheta_rad.resize(3, static_cast<Eigen::Index>(n));
   log.dv_mps.resize(3, static_cast<Eigen::Index>(n));
   log.source = "ideal:" + spec.name;
-  log.pos0 = Eigen::Vector3d(spec.lat_deg, spec.lon_deg, spec.h_m);
-  log.att0_deg =
-      Eigen::Vector3d(spec.initial.pitch_deg, spec.initial.roll_deg, spec.initial.yaw_deg);
+  log.pos0 = spec.origin;
+  log.att0 = spec.initial;
   run_trajectory(spec, truth, truth_interval_s,
                  [&](std::size_t k, double t, const Eigen::Vector3d& dth, const Eigen::Vector3d& dv,
                      const TrajectoryGenerator&) {
@@ -138,7 +128,7 @@ ImuSimResult simulate_imu(const TrajectorySpec& spec, const ImuSimOptions& optio
   imu.gyro.resize(3, static_cast<Eigen::Index>(n));
   imu.accel.resize(3, static_cast<Eigen::Index>(n));
   imu.source = "simulated:" + spec.name;
-  imu.pos0 = Eigen::Vector3d(spec.lat_deg, spec.lon_deg, spec.h_m);
+  imu.pos0 = spec.origin;
   imu.att0 = spec.initial;
   imu.vel0_enu =
       Eigen::Vector3d(-spec.initial_speed_mps * std::sin(spec.initial.yaw_deg * kDeg),
@@ -163,21 +153,17 @@ ImuSimResult simulate_imu(const TrajectorySpec& spec, const ImuSimOptions& optio
 
   const GnssOptions& go = options.gnss;
   const std::size_t gnss_every = steps_for(go.interval_s, dt);
-  res.gnss.source = "gnss:" + spec.name;
+  res.gnss = TrajectoryLog("gnss:" + spec.name, false, false);
   auto gnss_fix = [&](const TruthSample& s) {
-    const nav::EarthPoint e = nav::earth_point(s.pos, s.vel_enu_mps);
     const double dn = go.horizontal_sigma_m * n01(gnss_rng);
     const double de = go.horizontal_sigma_m * n01(gnss_rng);
     const double du = go.vertical_sigma_m * n01(gnss_rng);
-    res.gnss.t_s.push_back(s.t_s);
-    res.gnss.lat_deg.push_back((s.pos.x() + dn / e.rm_h) / kDeg);
-    res.gnss.lon_deg.push_back((s.pos.y() + de / (e.rn_h * e.cos_lat)) / kDeg);
-    res.gnss.h_m.push_back(s.pos.z() + du);
+    res.gnss.append({s.t_s, offset_enu(s.pos, de, dn, du), Eigen::Vector3d::Zero(), Attitude{}});
   };
 
   if (go.enabled) {  // the first fix at t = 0
     TruthSample start;
-    start.pos = Eigen::Vector3d(spec.lat_deg * kDeg, spec.lon_deg * kDeg, spec.h_m);
+    start.pos = spec.origin;
     gnss_fix(start);
   }
   run_trajectory(spec, &res.truth, options.truth_interval_s,

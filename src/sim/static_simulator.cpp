@@ -6,16 +6,17 @@
 #include <fmt/format.h>
 
 #include "fogcal/core/error.hpp"
+#include "fogcal/geo/earth.hpp"
+#include "fogcal/geo/units.hpp"
 #include "fogcal/io/static_segments.hpp"
 #include "fogcal/model/fog_model.hpp"
-#include "fogcal/model/units.hpp"
 #include "fogcal/sim/attitudes.hpp"
 
 namespace fogcal {
 
 void StaticSimOptions::validate() const {
   truth.validate("truth");
-  require_in_range("lat_deg", lat_deg, -89.9, 89.9);
+  require_in_range("site.lat_deg", site.lat_deg(), -89.9, 89.9);
   require_in_range("dwell_s", dwell_s, 1e-3, 1e7);
   require_in_range("rate_hz", rate_hz, 1e-3, 1e5);
   require_in_range("transition_s", transition_s, 0.0, 1e4);
@@ -67,7 +68,7 @@ StaticSimResult simulate_static(const StaticSimOptions& o) {
   StaticPositions& p = res.positions;
   p.N.resize(m, 3);
   p.attitudes = atts;
-  p.lat_deg = o.lat_deg;
+  p.site = o.site;
   const double white_density = units::arw_to_density_dph_rthz(nz.arw_deg_rth);  // (deg/h)/sqrt(Hz)
 
   SampleLog log;
@@ -102,7 +103,7 @@ StaticSimResult simulate_static(const StaticSimOptions& o) {
 
   for (Eigen::Index k = 0; k < m; ++k) {
     const Attitude& att = atts[static_cast<std::size_t>(k)];
-    const Eigen::Vector3d w_true = earth_rate_body_dph(att, o.lat_deg);
+    const Eigen::Vector3d w_true = earth_rate_body_dph(att, o.site.lat_rad);
     // Scale-factor jitter: one draw per position and axis.
     Coefficients c = o.truth;
     for (int a = 0; a < 3; ++a) c[Kgx + a] *= 1.0 + 1e-6 * nz.sf_jitter_ppm * n01(rng);
@@ -141,7 +142,7 @@ StaticSimResult simulate_static(const StaticSimOptions& o) {
     const StaticSegmentOptions seg;
     StaticPositions from_samples = positions_from_samples(log, seg);
     from_samples.attitudes = atts;
-    from_samples.lat_deg = o.lat_deg;
+    from_samples.site = o.site;
     res.positions = std::move(from_samples);
     res.samples = std::move(log);
   }

@@ -8,9 +8,8 @@
 #include "fogcal/core/error.hpp"
 #include "fogcal/core/json_file.hpp"
 #include "fogcal/core/output_file.hpp"
-#include "fogcal/model/units.hpp"
-#include "fogcal/nav/earth.hpp"
-#include "fogcal/sim/attitudes.hpp"
+#include "fogcal/geo/earth.hpp"
+#include "fogcal/geo/units.hpp"
 
 namespace fogcal {
 
@@ -18,6 +17,10 @@ using units::kDeg;
 using units::kPi;
 
 namespace {
+
+Geodetic geodetic(const Eigen::Vector3d& p) {
+  return {p.x(), p.y(), p.z()};
+}
 
 // Fade window w(tau) of an oscillation over a segment of length d and its derivative.
 void fade(double tau, double d, double ramp, double& w, double& dw) {
@@ -66,9 +69,9 @@ std::size_t TrajectorySpec::samples() const {
 }
 
 void TrajectorySpec::validate() const {
-  require_in_range("trajectory.lat_deg", lat_deg, -89.0, 89.0);
-  require_in_range("trajectory.lon_deg", lon_deg, -360.0, 360.0);
-  require_in_range("trajectory.h_m", h_m, -1000.0, 20000.0);
+  require_in_range("trajectory.lat_deg", origin.lat_deg(), -89.0, 89.0);
+  require_in_range("trajectory.lon_deg", origin.lon_deg(), -360.0, 360.0);
+  require_in_range("trajectory.h_m", origin.h_m, -1000.0, 20000.0);
   require_in_range("trajectory.roll_deg", initial.roll_deg, -180.0, 180.0);
   require_in_range("trajectory.pitch_deg", initial.pitch_deg, -80.0, 80.0);
   require_in_range("trajectory.yaw_deg", initial.yaw_deg, -360.0, 360.0);
@@ -127,9 +130,7 @@ TrajectorySpec trajectory_preset(std::string_view name) {
   t.name = std::string(name);
   if (name == "static24h") {
     // Marble bench at the HEU laboratory (navigation.md), 24 h at 100 Hz.
-    t.lat_deg = 45.7;
-    t.lon_deg = 126.6;
-    t.h_m = 150.0;
+    t.origin = Geodetic::from_degrees(45.7, 126.6, 150.0);
     t.initial = Attitude{0.3, -0.2, 30.0};
     t.rate_hz = 100.0;
     t.segments.push_back(Segment{SegmentKind::static_, 86400.0, 0.0, 0.0, {}});
@@ -138,9 +139,7 @@ TrajectorySpec trajectory_preset(std::string_view name) {
   if (name == "lake") {
     // A ship on a lake (paper §5.2): moored and swaying, then speed and heading changes,
     // a zig-zag manoeuvre and a swaying stop. ~1.3 h at 100 Hz.
-    t.lat_deg = 29.6;
-    t.lon_deg = 118.95;
-    t.h_m = 108.0;
+    t.origin = Geodetic::from_degrees(29.6, 118.95, 108.0);
     t.initial = Attitude{0.0, 0.0, 60.0};
     t.rate_hz = 100.0;
     Oscillation moored{1.5, 9.0, 0.8, 6.0, 0.5, 20.0, 10.0};
@@ -192,9 +191,13 @@ TrajectorySpec trajectory_from_json(const nlohmann::json& j, std::string_view so
     (void)v;
   }
   if (j.contains("name")) t.name = j.at("name").get<std::string>();
-  num(j, "lat_deg", t.lat_deg, "");
-  num(j, "lon_deg", t.lon_deg, "");
-  num(j, "h_m", t.h_m, "");
+  double lat_deg = t.origin.lat_deg(), lon_deg = t.origin.lon_deg(), h_m = t.origin.h_m;
+  num(j, "lat_deg", lat_deg, "");
+  num(j, "lon_deg", lon_deg, "");
+  num(j, "h_m", h_m, "");
+  if (j.contains("lat_deg") || j.contains("lon_deg") || j.contains("h_m")) {
+    t.origin = Geodetic::from_degrees(lat_deg, lon_deg, h_m);
+  }
   num(j, "roll_deg", t.initial.roll_deg, "");
   num(j, "pitch_deg", t.initial.pitch_deg, "");
   num(j, "yaw_deg", t.initial.yaw_deg, "");
@@ -283,7 +286,7 @@ TrajectoryGenerator::TrajectoryGenerator(const TrajectorySpec& spec) : spec_(spe
   spec_.validate();
   dt_ = 1.0 / spec_.rate_hz;
   total_ = spec_.samples();
-  pos_ = Eigen::Vector3d(spec_.lat_deg * kDeg, spec_.lon_deg * kDeg, spec_.h_m);
+  pos_ = Eigen::Vector3d(spec_.origin.lat_rad, spec_.origin.lon_rad, spec_.origin.h_m);
   seg_ = 0;
   seg_t0_ = 0.0;
   seg_yaw0_rad_ = spec_.initial.yaw_deg * kDeg;
@@ -302,7 +305,7 @@ void TrajectoryGenerator::start_segment() {
         dcm_from_attitude(
             Attitude{spec_.initial.roll_deg, spec_.initial.pitch_deg, seg_yaw0_rad_ / kDeg})
             .transpose();
-    const nav::EarthPoint e = nav::earth_point(pos_, Eigen::Vector3d::Zero());
+    const EarthPoint e = earth_point(geodetic(pos_), Eigen::Vector3d::Zero());
     const_dtheta_ = c_nb * e.w_ie_n * dt_;
     const_dv_ = c_nb * Eigen::Vector3d(0.0, 0.0, e.g_mps2) * dt_;
   }
@@ -354,7 +357,7 @@ void TrajectoryGenerator::next(Eigen::Vector3d& dtheta, Eigen::Vector3d& dv) {
   } else {
     // Position rate through the shared Earth model.
     auto prate = [](const Eigen::Vector3d& p, const Eigen::Vector3d& v) {
-      return nav::earth_point(p, v).position_rate(v);
+      return earth_point(geodetic(p), v).position_rate(v);
     };
     const double h = 0.5 * dt_;
     Eigen::Vector3d w_sum = Eigen::Vector3d::Zero();
@@ -375,7 +378,7 @@ void TrajectoryGenerator::next(Eigen::Vector3d& dtheta, Eigen::Vector3d& dv) {
         p += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
         ka = kb;
       }
-      const nav::EarthPoint e = nav::earth_point(p, ka.vel);
+      const EarthPoint e = earth_point(geodetic(p), ka.vel);
       const Eigen::Matrix3d c_bn =
           dcm_from_attitude(Attitude{ka.roll / kDeg, ka.pitch / kDeg, ka.yaw / kDeg});
       // Body rate from Euler rates, C_b^n = Rz(yaw) Rx(pitch) Ry(roll).
@@ -418,7 +421,7 @@ TruthSample TrajectoryGenerator::truth() const {
   s.attitude.yaw_deg -= 360.0 * std::round(s.attitude.yaw_deg / 360.0);
   s.c_bn = dcm_from_attitude(Attitude{k.roll / kDeg, k.pitch / kDeg, k.yaw / kDeg});
   s.vel_enu_mps = k.vel;
-  s.pos = pos_;
+  s.pos = geodetic(pos_);
   return s;
 }
 

@@ -6,7 +6,6 @@
 #include <nlohmann/json.hpp>
 
 #include "calib_test_util.hpp"
-#include "fogcal/calib/mcs_report.hpp"
 #include "fogcal/core/error.hpp"
 #include "fogcal/model/indicator.hpp"
 
@@ -54,25 +53,6 @@ TEST(McsStudy, SmallStudyHasEveryPartAndLmAtTheBound) {
   MonteCarloSource src;
   src.scenario = o.scenario;
   EXPECT_EQ(monte_carlo_data(src, o.seed, 0).N, monte_carlo_data(src, o.seed, 0).N);
-
-  const nlohmann::ordered_json j = mcs_study_json(r);
-  EXPECT_TRUE(j.contains("truth"));
-  EXPECT_TRUE(j.contains("crlb"));
-  for (const char* m : {"nafsa", "lm", "turntable"}) {
-    ASSERT_TRUE(j["methods"].contains(m)) << m;
-    for (const char* k : {"parameters", "std", "rmse", "evaluations_per_run", "wall_s"}) {
-      EXPECT_TRUE(j["methods"][m].contains(k)) << m << "." << k;
-    }
-    EXPECT_EQ(j["methods"][m]["parameters"].size(), 12u);
-  }
-  EXPECT_EQ(j["indicator"], "sigma");
-  const std::string md = table3_markdown(r);
-  EXPECT_NE(md.find("std/CRLB"), std::string::npos);
-  EXPECT_NE(md.find("Egxy+Egyx"), std::string::npos);
-  EXPECT_NE(md.find("ppm"), std::string::npos);
-  const auto figs = mcs_figures(r);
-  EXPECT_EQ(figs.size(), 4u);
-  EXPECT_EQ(mcs_figure_paths("d", true).size(), 12u);
 }
 
 TEST(McsStudy, ScenarioJson) {
@@ -82,7 +62,7 @@ TEST(McsStudy, ScenarioJson) {
     "noise": {"arw_deg_rth": 0.001, "bias_instability_dph": 0.0}
   })");
   const McsStudyOptions o = mcs_options_from_json(j, "scenario.json");
-  EXPECT_EQ(o.scenario.lat_deg, 30.0);
+  EXPECT_NEAR(o.scenario.site.lat_deg(), 30.0, 1e-12);
   EXPECT_EQ(o.scenario.dwell_s, 120.0);
   EXPECT_EQ(o.scenario.attitudes.size(), 12u);
   EXPECT_EQ(o.runs, 7);

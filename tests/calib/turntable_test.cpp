@@ -55,12 +55,12 @@ TEST(Turntable, DegenerateAndMissingInputsRefused) {
   data.attitudes.reset();
   EXPECT_THROW(calibrate_turntable(data), InputError);
   data = testing::noise_free_positions();
-  data.lat_deg.reset();
+  data.site.reset();
   EXPECT_THROW(calibrate_turntable(data), InputError);
   TurntableOptions o;
-  o.lat_deg = 45.7;
+  o.site = Geodetic::from_degrees(45.7, 0.0);
   EXPECT_NO_THROW(calibrate_turntable(data, o));
-  o.lat_deg = 120.0;
+  o.site = Geodetic::from_degrees(120.0, 0.0);
   EXPECT_THROW(calibrate_turntable(data, o), OptionError);
 }
 

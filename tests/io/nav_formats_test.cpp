@@ -49,7 +49,7 @@ RawImuLog small_log() {
   RawImuLog log;
   log.dt_s = 0.01;
   log.source = "mem";
-  log.pos0 = Eigen::Vector3d(45.7, 126.6, 150.0);
+  log.pos0 = Geodetic::from_degrees(45.7, 126.6, 150.0);
   log.att0 = Attitude{0.3, -0.2, 30.0};
   for (int k = 0; k < 5; ++k) log.t_s.push_back(0.01 * (k + 1));
   log.gyro = Eigen::Matrix3Xd::Random(3, 5) * 1e4;
@@ -73,7 +73,7 @@ TEST_F(NavFormats, ImuCsvRoundTrip) {
   EXPECT_LT((back.gyro - log.gyro).cwiseAbs().maxCoeff(), 1e-7);
   EXPECT_LT((back.accel - log.accel).cwiseAbs().maxCoeff(), 1e-11);
   ASSERT_TRUE(back.pos0 && back.att0);
-  EXPECT_DOUBLE_EQ(back.pos0->x(), 45.7);
+  EXPECT_NEAR(back.pos0->lat_deg(), 45.7, 1e-12);
   EXPECT_DOUBLE_EQ(back.att0->yaw_deg, 30.0);
   // Refuses to overwrite without force.
   EXPECT_THROW(write_imu_csv(p, log, false), InputError);
@@ -117,25 +117,28 @@ TEST_F(NavFormats, ImuCsvBadInputsNameTheLine) {
 }
 
 TEST_F(NavFormats, ReferenceCsvRoundTripAndInterpolation) {
-  ReferenceLog r;
-  r.t_s = {0.0, 1.0, 2.0};
-  r.lat_deg = {30.0, 30.001, 30.002};
-  r.lon_deg = {120.0, 120.0, 120.004};
-  r.h_m = {10.0, 11.0, 12.0};
-  r.attitude = std::vector<Attitude>{{0, 0, 179.0}, {0, 0, -179.0}, {0, 0, -178.0}};
+  TrajectoryLog r("mem", false, true);
+  const double lat[3] = {30.0, 30.001, 30.002};
+  const double lon[3] = {120.0, 120.0, 120.004};
+  const double yaw[3] = {179.0, -179.0, -178.0};
+  for (int k = 0; k < 3; ++k) {
+    r.append({double(k), Geodetic::from_degrees(lat[k], lon[k], 10.0 + k), Eigen::Vector3d::Zero(),
+              Attitude{0, 0, yaw[k]}});
+  }
+  EXPECT_THROW(r.append({1.0, Geodetic{}, Eigen::Vector3d::Zero(), Attitude{}}), InputError);
   const fs::path p = dir_ / "ref.csv";
   write_reference_csv(p, r, false);
-  const ReferenceLog b = read_reference_csv(p);
+  const TrajectoryLog b = read_reference_csv(p);
   ASSERT_EQ(b.size(), 3u);
-  EXPECT_NEAR(b.lat_deg[2], 30.002, 1e-12);
-  EXPECT_FALSE(b.vel_enu_mps.has_value());
-  ASSERT_TRUE(b.attitude.has_value());
-  EXPECT_NEAR(b.position_at(1.5).y(), 120.002, 1e-12);
-  EXPECT_NEAR(b.position_at(-5.0).x(), 30.0, 1e-12);  // clamped
+  EXPECT_NEAR(b[2].pos.lat_deg(), 30.002, 1e-12);
+  EXPECT_FALSE(b.has_velocity());
+  ASSERT_TRUE(b.has_attitude());
+  EXPECT_NEAR(b.position_at(1.5).lon_deg(), 120.002, 1e-12);
+  EXPECT_NEAR(b.position_at(-5.0).lat_deg(), 30.0, 1e-12);  // clamped
   // Yaw interpolates across +-180 the short way.
   EXPECT_NEAR(std::abs(b.attitude_at(0.5).yaw_deg), 180.0, 1e-9);
   // `t` is accepted for `t_s`.
-  const ReferenceLog c =
+  const TrajectoryLog c =
       read_reference_csv(write("t.csv", "t,lat_deg,lon_deg,h_m\n0,1,2,3\n1,1,2,3\n"));
   EXPECT_EQ(c.size(), 2u);
 }

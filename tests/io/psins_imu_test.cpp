@@ -3,8 +3,9 @@
 #include <gtest/gtest.h>
 
 #include "fogcal/core/error.hpp"
+#include "fogcal/geo/earth.hpp"
+#include "fogcal/geo/units.hpp"
 #include "fogcal/io/static_data.hpp"
-#include "fogcal/model/units.hpp"
 #include "io_test_util.hpp"
 
 namespace fogcal {
@@ -18,14 +19,14 @@ TEST(PsinsImu, ReadsTheRealRlgLog) {
   const ImuLog log = read_psins_imu(kLog);
   ASSERT_EQ(log.size(), 184718u);
   EXPECT_DOUBLE_EQ(log.dt_s, 0.01);
-  EXPECT_NEAR((*log.pos0)[0], 34.246048, 1e-9);
+  EXPECT_NEAR(log.pos0->lat_deg(), 34.246048, 1e-9);
   EXPECT_NEAR(*log.gravity_mps2, 9.780327, 1e-12);
   const Eigen::Vector3d mean_rate_dph = log.dtheta_rad.rowwise().mean() / log.dt_s / units::kDph;
   // shared/data/README.md: mean rate [-12.27, 0.44, 8.36] deg/h, norm 14.85.
   EXPECT_NEAR(mean_rate_dph[0], -12.27, 0.02);
   EXPECT_NEAR(mean_rate_dph[1], 0.44, 0.02);
   EXPECT_NEAR(mean_rate_dph[2], 8.36, 0.02);
-  EXPECT_NEAR(mean_rate_dph.norm() / units::kEarthRateDph, 1.0, 0.03);
+  EXPECT_NEAR(mean_rate_dph.norm() / wgs84::kEarthRateDph, 1.0, 0.03);
   const Eigen::Vector3d f = log.dv_mps.rowwise().mean() / log.dt_s;
   EXPECT_NEAR(f.norm(), 9.7955, 0.001);
 }

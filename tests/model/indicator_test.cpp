@@ -45,8 +45,8 @@ TEST(Indicator, MatchesDirectDefinition) {
   const Eigen::VectorXd r = norm_residuals(c.data(), p.N);
   for (int k = 0; k < p.size(); ++k) {
     const Eigen::Vector3d w = compensate(c, p.N.row(k).transpose());
-    EXPECT_NEAR(r[k], w.norm() - units::kEarthRateDph, 1e-12);
-    EXPECT_NEAR(d[k], w.squaredNorm() - units::kEarthRateDph * units::kEarthRateDph, 1e-10);
+    EXPECT_NEAR(r[k], w.norm() - wgs84::kEarthRateDph, 1e-12);
+    EXPECT_NEAR(d[k], w.squaredNorm() - wgs84::kEarthRateDph * wgs84::kEarthRateDph, 1e-10);
   }
 }
 

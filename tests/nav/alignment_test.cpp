@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "fogcal/core/error.hpp"
-#include "fogcal/model/units.hpp"
+#include "fogcal/geo/units.hpp"
 #include "fogcal/nav/navigate.hpp"
 #include "fogcal/sim/attitudes.hpp"
 #include "fogcal/sim/imu_simulator.hpp"
@@ -43,12 +43,12 @@ TEST(Alignment, CoarseOnPerfectDataIsExact) {
   AlignmentOptions o;
   o.method = AlignmentMethod::static_coarse;
   o.align_s = 60.0;
-  const Eigen::Vector3d pos(spec.lat_deg * kDeg, spec.lon_deg * kDeg, spec.h_m);
+  const Geodetic pos = spec.origin;
   const AlignmentResult r = align(log, pos, o);
   EXPECT_NEAR(r.attitude.roll_deg, spec.initial.roll_deg, 1e-8);
   EXPECT_NEAR(r.attitude.pitch_deg, spec.initial.pitch_deg, 1e-8);
   EXPECT_NEAR(yaw_diff(r.attitude.yaw_deg, spec.initial.yaw_deg), 0.0, 1e-7);
-  EXPECT_NEAR(r.lat_est_deg, spec.lat_deg,
+  EXPECT_NEAR(r.lat_est_deg, spec.origin.lat_deg(),
               0.2);  // geodetic vs gravity direction: exact within deflection-free model
   EXPECT_EQ(r.samples, 6000u);
   EXPECT_NE(r.summary().find("coarse"), std::string::npos);
@@ -74,15 +74,15 @@ TEST(Alignment, FineStaticAlignmentMeetsTheErrorBudget) {
   AlignmentOptions o;
   o.method = AlignmentMethod::static_fine;
   o.align_s = 600.0;
-  const Eigen::Vector3d pos(spec.lat_deg * kDeg, spec.lon_deg * kDeg, spec.h_m);
+  const Geodetic pos = spec.origin;
   const AlignmentResult r = align(log, pos, o);
-  const Eigen::Vector3d e = attitude_error_deg(r.attitude, sim.truth.attitude->back());
+  const Eigen::Vector3d e = attitude_error_deg(r.attitude, sim.truth.back().attitude);
   const double tilt_budget = 3.0 * 50e-6 / kDeg * 1e0 + 0.005;  // few x accel bias/g
   EXPECT_LT(std::abs(e.x()), tilt_budget);
   EXPECT_LT(std::abs(e.y()), tilt_budget);
   // Heading: bias instability 0.005 deg/h over w_ie cos L plus noise: well under 0.2 deg.
   EXPECT_LT(std::abs(e.z()), 0.2);
-  EXPECT_NEAR(r.lat_est_deg, spec.lat_deg, 0.5);
+  EXPECT_NEAR(r.lat_est_deg, spec.origin.lat_deg(), 0.5);
 }
 
 TEST(Alignment, MooredInertialFrameAlignmentUnderSway) {
@@ -98,11 +98,11 @@ TEST(Alignment, MooredInertialFrameAlignmentUnderSway) {
     o.method = AlignmentMethod::moored;
     o.align_s = 300.0;
     o.coarse_fraction = 0.5;
-    const Eigen::Vector3d pos(spec.lat_deg * kDeg, spec.lon_deg * kDeg, spec.h_m);
+    const Geodetic pos = spec.origin;
     const AlignmentResult r = align(log, pos, o);
     // Truth at the end of the window (truth is kept every 1 s from t = 0).
-    const Attitude truth = sim.truth.attitude->at(300);
-    ASSERT_NEAR(sim.truth.t_s.at(300), 300.0, 1e-9);
+    const Attitude truth = sim.truth.points().at(300).attitude;
+    ASSERT_NEAR(sim.truth.points().at(300).t_s, 300.0, 1e-9);
     const Eigen::Vector3d e = attitude_error_deg(r.attitude, truth);
     EXPECT_LT(e.head<2>().norm(), noisy ? 0.02 : 0.002) << e.transpose();
     EXPECT_LT(std::abs(e.z()), noisy ? 0.3 : 0.02) << e.transpose();
@@ -120,12 +120,12 @@ TEST(Alignment, ReferenceAttitudeIsTakenAsGiven) {
   AlignmentOptions o;
   o.method = AlignmentMethod::reference;
   const Attitude a{1.0, 2.0, -30.0};
-  const AlignmentResult r = align(log, Eigen::Vector3d(0.7, 2.0, 0.0), o, a);
+  const AlignmentResult r = align(log, Geodetic{0.7, 2.0, 0.0}, o, a);
   EXPECT_NEAR(r.attitude.roll_deg, 1.0, 1e-9);
   EXPECT_NEAR(r.attitude.pitch_deg, 2.0, 1e-9);
   EXPECT_NEAR(r.attitude.yaw_deg, -30.0, 1e-9);
   EXPECT_EQ(r.samples, 0u);
-  EXPECT_THROW(align(log, Eigen::Vector3d(0.7, 2.0, 0.0), o), OptionError);
+  EXPECT_THROW(align(log, Geodetic{0.7, 2.0, 0.0}, o), OptionError);
 }
 
 TEST(Alignment, BadOptionsAndShortLogsAreRejected) {
@@ -134,7 +134,7 @@ TEST(Alignment, BadOptionsAndShortLogsAreRejected) {
   o.align_s = -1.0;
   EXPECT_THROW(o.validate(), OptionError);
   o.align_s = 60.0;  // longer than the log
-  EXPECT_THROW(align(log, Eigen::Vector3d(0.7, 2.0, 0.0), o), InputError);
+  EXPECT_THROW(align(log, Geodetic{0.7, 2.0, 0.0}, o), InputError);
   EXPECT_THROW(alignment_method_from_string("gyrocompass"), OptionError);
   EXPECT_EQ(alignment_method_from_string("moored"), AlignmentMethod::moored);
 }

@@ -7,8 +7,8 @@
 #include <gtest/gtest.h>
 
 #include "fogcal/core/error.hpp"
-#include "fogcal/model/units.hpp"
-#include "fogcal/nav/earth.hpp"
+#include "fogcal/geo/earth.hpp"
+#include "fogcal/geo/units.hpp"
 #include "fogcal/nav/metrics.hpp"
 #include "fogcal/sim/attitudes.hpp"
 #include "fogcal/sim/trajectory.hpp"
@@ -26,10 +26,10 @@ TEST(Earth, GravityAndRadiiMatchWgs84) {
   // Free-air gradient ~ -3.086e-6 /s^2.
   EXPECT_NEAR((normal_gravity(45 * kDeg, 1000.0) - normal_gravity(45 * kDeg, 0.0)) / 1000.0,
               -3.086e-6, 0.01e-6);
-  const EarthPoint e = earth_point(Eigen::Vector3d(0.0, 0.0, 0.0), Eigen::Vector3d::Zero());
+  const EarthPoint e = earth_point(Geodetic{0.0, 0.0, 0.0}, Eigen::Vector3d::Zero());
   EXPECT_NEAR(e.rn_h, wgs84::kA, 1e-6);
   EXPECT_NEAR(e.rm_h, wgs84::kA * (1 - wgs84::kE2), 1e-6);
-  const EarthPoint m = earth_point(Eigen::Vector3d(0.5, 0.0, 0.0), Eigen::Vector3d(10, 5, 0));
+  const EarthPoint m = earth_point(Geodetic{0.5, 0.0, 0.0}, Eigen::Vector3d(10, 5, 0));
   EXPECT_NEAR(m.w_en_n.x(), -5.0 / m.rm_h, 1e-18);
   EXPECT_NEAR(m.w_en_n.z(), 10.0 * std::tan(0.5) / m.rn_h, 1e-18);
 }
@@ -43,7 +43,7 @@ StaticRun run_static(const TrajectorySpec& spec, const Eigen::Vector3d& gyro_bia
   TrajectoryGenerator gen(spec);
   NavState s;
   s.q_bn = q0 ? *q0 : Eigen::Quaterniond(dcm_from_attitude(spec.initial));
-  s.pos = Eigen::Vector3d(spec.lat_deg * kDeg, spec.lon_deg * kDeg, spec.h_m);
+  s.pos = spec.origin;
   Mechanisation mech(s);
   Eigen::Vector3d dth, dv;
   while (!gen.done()) {
@@ -52,8 +52,8 @@ StaticRun run_static(const TrajectorySpec& spec, const Eigen::Vector3d& gyro_bia
   }
   const NavState& f = mech.state();
   StaticRun r;
-  r.north_m = wgs84::kA * (f.pos.x() - s.pos.x());
-  r.east_m = wgs84::kA * (f.pos.y() - s.pos.y()) * std::cos(s.pos.x());
+  r.north_m = wgs84::kA * (f.pos.lat_rad - s.pos.lat_rad);
+  r.east_m = wgs84::kA * (f.pos.lon_rad - s.pos.lon_rad) * std::cos(s.pos.lat_rad);
   r.vel_mps = f.vel_enu_mps.norm();
   return r;
 }
@@ -75,8 +75,8 @@ TEST(Mechanisation, SingleGyroBiasFollowsTheLinearErrorModel) {
   const StaticRun r = run_static(spec, eps_b);
   const Eigen::Matrix3d c_bn = dcm_from_attitude(spec.initial);
   const Eigen::Vector2d pred = test::linear_static_error(
-      spec.lat_deg * kDeg, spec.h_m, c_bn * eps_b, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
-      spec.duration_s());
+      spec.origin.lat_rad, spec.origin.h_m, c_bn * eps_b, Eigen::Vector3d::Zero(),
+      Eigen::Vector3d::Zero(), spec.duration_s());
   const double mag = pred.norm();
   ASSERT_GT(mag, 100.0);
   EXPECT_NEAR(r.north_m, pred.x(), 0.02 * mag + 1.0);
@@ -91,7 +91,7 @@ TEST(Mechanisation, PolarAxisBiasGivesTheTwentyFourHourRule) {
   // so 0.005 deg/h gives ~3.6 nmi.
   TrajectorySpec spec = trajectory_preset("static24h");
   spec.rate_hz = 10.0;
-  spec.lat_deg = 45.0;
+  spec.origin = Geodetic::from_degrees(45.0, spec.origin.lon_deg(), spec.origin.h_m);
   spec.initial = Attitude{0.0, 0.0, 0.0};
   const double eps_dph = 0.01;
   const Eigen::Vector3d eps_n = earth_rate_enu(45 * kDeg).normalized() * eps_dph * units::kDph;
@@ -162,8 +162,10 @@ TEST(Mechanisation, OptionsAreValidated) {
 TEST(Metrics, PositioningErrorIsPaperEquation15) {
   const double lat = 45.0;
   const double d = 1.0 / 60.0;  // one arc minute of latitude ~ 1 nmi
-  EXPECT_NEAR(positioning_error_m(lat, 10.0, lat + d, 10.0), wgs84::kA * d * kDeg, 1e-6);
-  EXPECT_NEAR(positioning_error_m(lat, 10.0, lat, 10.0 + d),
+  const Geodetic ref = Geodetic::from_degrees(lat, 10.0);
+  EXPECT_NEAR(positioning_error_m(ref, Geodetic::from_degrees(lat + d, 10.0)), wgs84::kA * d * kDeg,
+              1e-6);
+  EXPECT_NEAR(positioning_error_m(ref, Geodetic::from_degrees(lat, 10.0 + d)),
               wgs84::kA * d * kDeg * std::cos(lat * kDeg), 1e-6);
 }
 

@@ -7,7 +7,7 @@
 
 #include <Eigen/Core>
 
-#include "fogcal/nav/earth.hpp"
+#include "fogcal/geo/earth.hpp"
 
 namespace fogcal::nav::test {
 
@@ -24,7 +24,7 @@ inline Eigen::Vector2d linear_static_error(double lat_rad, double h_m, const Eig
                                            const Eigen::Vector3d& nabla_n,
                                            const Eigen::Vector3d& phi0, double t_s) {
   using V = Eigen::Matrix<double, 7, 1>;
-  const EarthPoint e = earth_point(Eigen::Vector3d(lat_rad, 0.0, h_m), Eigen::Vector3d::Zero());
+  const EarthPoint e = earth_point(Geodetic{lat_rad, 0.0, h_m}, Eigen::Vector3d::Zero());
   const double wie = wgs84::kEarthRate;
   const Eigen::Vector3d f_n(0.0, 0.0, e.g_mps2);
   const double tl = e.sin_lat / e.cos_lat;

@@ -4,8 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include "fogcal/geo/earth.hpp"
+#include "fogcal/geo/units.hpp"
 #include "fogcal/io/psins_imu.hpp"
-#include "fogcal/model/units.hpp"
 #include "fogcal/nav/alignment.hpp"
 #include "fogcal/nav/navigate.hpp"
 
@@ -34,8 +35,7 @@ TEST(RlgLog, CoarseAlignmentAndLatitudeFromTheSensors) {
   AlignmentOptions o;
   o.method = AlignmentMethod::static_coarse;
   o.align_s = log.dt_s * static_cast<double>(log.size());
-  const Eigen::Vector3d pos(log.pos0->x() * kDeg, log.pos0->y() * kDeg, log.pos0->z());
-  const AlignmentResult r = align(log, pos, o);
+  const AlignmentResult r = align(log, *log.pos0, o);
   EXPECT_NEAR(r.attitude.pitch_deg, 0.9, 0.15);
   EXPECT_NEAR(r.attitude.roll_deg, 0.4, 0.15);
   EXPECT_NEAR(r.attitude.yaw_deg, -89.0, 2.0);

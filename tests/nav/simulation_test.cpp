@@ -9,8 +9,9 @@
 #include <nlohmann/json.hpp>
 
 #include "fogcal/core/error.hpp"
+#include "fogcal/geo/earth.hpp"
+#include "fogcal/geo/units.hpp"
 #include "fogcal/model/fog_model.hpp"
-#include "fogcal/model/units.hpp"
 #include "fogcal/nav/navigate.hpp"
 #include "fogcal/sim/attitudes.hpp"
 #include "fogcal/sim/trajectory.hpp"
@@ -58,7 +59,7 @@ TEST(Trajectory, JsonSegmentsAreParsedAndChecked) {
 TEST(Simulation, PerfectIncrementsReproduceTheTruth) {
   // The whole lake run (turns, accelerations, sway) from the true initial state.
   const TrajectorySpec spec = trajectory_preset("lake");
-  ReferenceLog truth;
+  TrajectoryLog truth;
   const ImuLog log = simulate_ideal_increments(spec, &truth, 1.0);
   NavigateOptions o;
   o.alignment.method = AlignmentMethod::reference;
@@ -66,11 +67,11 @@ TEST(Simulation, PerfectIncrementsReproduceTheTruth) {
   EXPECT_EQ(r.samples, spec.samples());
   EXPECT_LT(r.errors.max_m, 0.3) << r.summary();
   // Attitude and velocity at the end.
-  const NavPoint& last = r.trajectory.back();
-  EXPECT_NEAR(last.t_s, truth.t_s.back(), 1e-6);
-  EXPECT_LT((last.vel_enu_mps - truth.vel_enu_mps->back()).norm(), 1e-3);
+  const TrajectoryPoint& last = r.trajectory.back();
+  EXPECT_NEAR(last.t_s, truth.back().t_s, 1e-6);
+  EXPECT_LT((last.vel_enu_mps - truth.back().vel_enu_mps).norm(), 1e-3);
   const Eigen::Matrix3d m =
-      dcm_from_attitude(last.attitude) * dcm_from_attitude(truth.attitude->back()).transpose();
+      dcm_from_attitude(last.attitude) * dcm_from_attitude(truth.back().attitude).transpose();
   EXPECT_LT(Eigen::AngleAxisd(m).angle(), 1e-6);
 }
 
@@ -97,7 +98,7 @@ TEST(Simulation, RawOutputsFollowTheFogModel) {
   const Coefficients now = Coefficients::paper_preset();
   const ImuSimResult sim = simulate_imu(s, ImuSimOptions::noise_free(now));
   const Eigen::Vector3d w_dph =
-      dcm_from_attitude(s.initial).transpose() * earth_rate_enu(s.lat_deg * kDeg) / units::kDph;
+      dcm_from_attitude(s.initial).transpose() * earth_rate_enu(s.origin.lat_rad) / units::kDph;
   const Eigen::Vector3d n = fog_output(now, w_dph);
   EXPECT_LT((sim.imu.gyro.col(0) - n).norm(), 1e-9 * n.norm());
   // Compensating with the same set gives back the Earth rate.
@@ -142,11 +143,12 @@ TEST(SimulateThenNavigate, StaticTrueVersusWrongCoefficients) {
   // alignment's attitude error.
   const Eigen::Matrix3d c_bn = dcm_from_attitude(spec.initial);
   const Eigen::Vector3d w_dph =
-      c_bn.transpose() * earth_rate_enu(spec.lat_deg * kDeg) / units::kDph;
+      c_bn.transpose() * earth_rate_enu(spec.origin.lat_rad) / units::kDph;
   const Eigen::Vector3d eps_b = (compensate(stale, fog_output(now, w_dph)) - w_dph) * units::kDph;
   const Eigen::Vector3d phi0 = phi_of(bad.alignment.attitude, spec.initial);
-  const Eigen::Vector2d pred = test::linear_static_error(
-      spec.lat_deg * kDeg, spec.h_m, c_bn * eps_b, Eigen::Vector3d::Zero(), phi0, bad.duration_s);
+  const Eigen::Vector2d pred =
+      test::linear_static_error(spec.origin.lat_rad, spec.origin.h_m, c_bn * eps_b,
+                                Eigen::Vector3d::Zero(), phi0, bad.duration_s);
   const double mag = pred.norm();
   EXPECT_GT(mag, 10.0 * good.errors.max_m + 100.0);
   EXPECT_NEAR(bad.errors.final_north_m, pred.x(), 0.03 * mag + 5.0) << bad.summary();
@@ -222,7 +224,7 @@ TEST(Navigate, BadInputsAndOptionsAreRejected) {
   EXPECT_NO_THROW(navigate(log, o));
   log.pos0.reset();  // no position anywhere
   EXPECT_THROW(navigate(log, o), OptionError);
-  o.initial_position = Eigen::Vector3d(45.7, 126.6, 150.0);
+  o.initial_position = Geodetic::from_degrees(45.7, 126.6, 150.0);
   EXPECT_NO_THROW(navigate(log, o));
   o.output_interval_s = 0.0;
   EXPECT_THROW(navigate(log, o), OptionError);

@@ -4,7 +4,8 @@
 #include <Eigen/LU>
 
 #include "fogcal/core/error.hpp"
-#include "fogcal/model/units.hpp"
+#include "fogcal/geo/earth.hpp"
+#include "fogcal/geo/units.hpp"
 
 namespace fogcal {
 namespace {
@@ -64,12 +65,12 @@ TEST(Attitudes, EulerRoundTrip) {
 TEST(Attitudes, EarthRateInBody) {
   const double lat = 45.7;
   for (const auto& a : cube_attitudes_24()) {
-    EXPECT_NEAR(earth_rate_body_dph(a, lat).norm(), units::kEarthRateDph, 1e-12);
+    EXPECT_NEAR(earth_rate_body_dph(a, lat * units::kDeg).norm(), wgs84::kEarthRateDph, 1e-12);
   }
-  const Eigen::Vector3d level = earth_rate_body_dph({0, 0, 0}, lat);
+  const Eigen::Vector3d level = earth_rate_body_dph({0, 0, 0}, lat * units::kDeg);
   EXPECT_NEAR(level.x(), 0.0, 1e-12);
-  EXPECT_NEAR(level.y(), units::kEarthRateDph * std::cos(lat * units::kDeg), 1e-12);
-  EXPECT_NEAR(level.z(), units::kEarthRateDph * std::sin(lat * units::kDeg), 1e-12);
+  EXPECT_NEAR(level.y(), wgs84::kEarthRateDph * std::cos(lat * units::kDeg), 1e-12);
+  EXPECT_NEAR(level.z(), wgs84::kEarthRateDph * std::sin(lat * units::kDeg), 1e-12);
 }
 
 TEST(Attitudes, SpecParsing) {

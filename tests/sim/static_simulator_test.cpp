@@ -48,7 +48,8 @@ TEST(StaticSimulator, MeansScatterAsArwOverRootT) {
     for (int k = 0; k < r.positions.size(); ++k) {
       const Eigen::Vector3d w = compensate(o.truth, r.positions.N.row(k).transpose());
       const Eigen::Vector3d e =
-          w - earth_rate_body_dph((*r.positions.attitudes)[static_cast<std::size_t>(k)], o.lat_deg);
+          w - earth_rate_body_dph((*r.positions.attitudes)[static_cast<std::size_t>(k)],
+                                  o.site.lat_rad);
       s2 += e.squaredNorm();
       n += 3;
     }
@@ -71,9 +72,9 @@ TEST(StaticSimulator, SamplesModeMeansAgreeWithArw) {
   double s2 = 0.0;
   for (int k = 0; k < 24; ++k) {
     const Eigen::Vector3d w = compensate(o.truth, r.positions.N.row(k).transpose());
-    s2 +=
-        (w - earth_rate_body_dph((*r.positions.attitudes)[static_cast<std::size_t>(k)], o.lat_deg))
-            .squaredNorm();
+    s2 += (w - earth_rate_body_dph((*r.positions.attitudes)[static_cast<std::size_t>(k)],
+                                   o.site.lat_rad))
+              .squaredNorm();
   }
   const double expected = 60.0 * 0.01 / std::sqrt(20.0);
   const double measured = std::sqrt(s2 / 72.0);
@@ -91,7 +92,7 @@ TEST(StaticSimulator, InvalidOptionsNameTheField) {
     EXPECT_NE(std::string(e.what()).find("dwell_s"), std::string::npos);
   }
   o = StaticSimOptions{};
-  o.lat_deg = 95;
+  o.site = Geodetic::from_degrees(95.0, 0.0);
   EXPECT_THROW(simulate_static(o), OptionError);
   o = StaticSimOptions{};
   o.noise.arw_deg_rth = std::nan("");

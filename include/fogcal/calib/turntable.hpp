@@ -29,7 +29,7 @@ struct RateTableRow {
 };
 
 struct TurntableOptions {
-  std::optional<double> lat_deg;        ///< overrides StaticPositions::lat_deg
+  std::optional<Geodetic> site;         ///< overrides StaticPositions::site
   std::vector<RateTableRow> rate_rows;  ///< optional rate-table rows
   double rank_tolerance = 1e-10;        ///< relative, on the equilibrated design
   void validate() const;                ///< OptionError naming the field
@@ -46,7 +46,7 @@ struct TurntableResult {
 };
 
 /// Body-frame Earth-rate inputs w_k (deg/h) of the known attitudes.
-std::vector<Eigen::Vector3d> turntable_inputs_dph(const StaticPositions& data, double lat_deg);
+std::vector<Eigen::Vector3d> turntable_inputs_dph(const StaticPositions& data, double lat_rad);
 
 /// InputError when the attitudes or the latitude are missing or the design is rank-deficient.
 TurntableResult calibrate_turntable(const StaticPositions& data,

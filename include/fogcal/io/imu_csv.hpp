@@ -51,7 +51,7 @@ struct RawImuLog {
   Eigen::Matrix3Xd gyro;    ///< column k = sample k, in gyro_unit
   Eigen::Matrix3Xd accel;   ///< column k = sample k, in accel_unit
   std::string source;
-  std::optional<Eigen::Vector3d> pos0;      ///< lat_deg, lon_deg, h_m
+  std::optional<Geodetic> pos0;             ///< initial position
   std::optional<Attitude> att0;             ///< attitude at the start of the log
   std::optional<Eigen::Vector3d> vel0_enu;  ///< m/s
 

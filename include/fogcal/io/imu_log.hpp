@@ -10,6 +10,9 @@
 
 #include <Eigen/Core>
 
+#include "fogcal/geo/attitude.hpp"
+#include "fogcal/geo/geodetic.hpp"
+
 namespace fogcal {
 
 struct ImuLog {
@@ -20,9 +23,9 @@ struct ImuLog {
   std::string source;           ///< file name, for messages
 
   // Header information some formats carry (PSINS): initial state and site.
-  std::optional<Eigen::Vector3d> att0_deg;  ///< pitch, roll, yaw (PSINS order), deg
+  std::optional<Attitude> att0;             ///< initial attitude
   std::optional<Eigen::Vector3d> vel0_enu;  ///< m/s
-  std::optional<Eigen::Vector3d> pos0;      ///< lat_deg, lon_deg, h_m
+  std::optional<Geodetic> pos0;             ///< initial position
   std::optional<double> gravity_mps2;       ///< local g stated by the file
 
   std::size_t size() const { return t_s.size(); }

@@ -16,9 +16,10 @@
 #include <cmath>
 #include <string_view>
 
+#include "fogcal/geo/earth.hpp"
+#include "fogcal/geo/units.hpp"
 #include "fogcal/model/fog_model.hpp"
 #include "fogcal/model/static_positions.hpp"
-#include "fogcal/model/units.hpp"
 
 namespace fogcal {
 
@@ -32,7 +33,7 @@ template <typename T, typename S>
 T norm_square_deviation(const CompensationMap<T>& m, const S* N) {
   T w[3];
   m.apply(N, w);
-  return w[0] * w[0] + w[1] * w[1] + w[2] * w[2] - T(units::kEarthRateDph * units::kEarthRateDph);
+  return w[0] * w[0] + w[1] * w[1] + w[2] * w[2] - T(wgs84::kEarthRateDph * wgs84::kEarthRateDph);
 }
 
 /// r_k for one position.
@@ -41,7 +42,7 @@ T norm_residual(const CompensationMap<T>& m, const S* N) {
   using std::sqrt;
   T w[3];
   m.apply(N, w);
-  return sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]) - T(units::kEarthRateDph);
+  return sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]) - T(wgs84::kEarthRateDph);
 }
 
 /// sigma (eq. 14) of 12 coefficients on a data set. Fast path: one compensation map per call,

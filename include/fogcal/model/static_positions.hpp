@@ -10,27 +10,21 @@
 
 #include <Eigen/Core>
 
+#include "fogcal/geo/attitude.hpp"
+#include "fogcal/geo/geodetic.hpp"
+
 namespace fogcal {
 
 /// Per-position mean outputs stored structure-of-arrays (M x 3, column-major: one contiguous
 /// array per axis) so that indicator loops vectorise.
 using OutputMatrix = Eigen::Matrix<double, Eigen::Dynamic, 3>;
 
-/// Euler attitude, PSINS convention: C_b^n = Rz(yaw) Rx(pitch) Ry(roll), ENU navigation frame,
-/// body Right-Forward-Up, yaw positive counter-clockwise seen from above (west of north).
-struct Attitude {
-  double roll_deg = 0.0;
-  double pitch_deg = 0.0;
-  double yaw_deg = 0.0;
-  bool operator==(const Attitude&) const = default;
-};
-
 struct StaticPositions {
   OutputMatrix N;                   ///< mean outputs, output units, row k = position k
   std::vector<double> dwell_s;      ///< averaging time per position
   std::vector<std::string> labels;  ///< position labels (CSV `position` column)
   std::optional<std::vector<Attitude>> attitudes;  ///< known attitudes (turntable data)
-  std::optional<double> lat_deg;                   ///< latitude when known (simulated data)
+  std::optional<Geodetic> site;  ///< where the data were taken, when known (latitude at least)
 
   int size() const { return static_cast<int>(N.rows()); }
   /// Throws InputError naming `source` unless the positions can determine the 9 observable

@@ -34,8 +34,9 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "fogcal/geo/attitude.hpp"
+#include "fogcal/geo/geodetic.hpp"
 #include "fogcal/io/imu_log.hpp"
-#include "fogcal/model/static_positions.hpp"
 
 namespace fogcal::nav {
 
@@ -81,10 +82,9 @@ Eigen::Matrix3d coarse_alignment(const Eigen::Vector3d& f_b, const Eigen::Vector
 double latitude_from_sensors(const Eigen::Vector3d& f_b, const Eigen::Vector3d& w_b);
 
 /// Aligns on the first align_s of `log` (SI increments with accelerometers) at the known
-/// position pos = (lat_rad, lon_rad, h_m). `reference_attitude` is required by the reference
-/// method. InputError when the log is shorter than the window or has no accelerometer.
-AlignmentResult align(const ImuLog& log, const Eigen::Vector3d& pos,
-                      const AlignmentOptions& options,
+/// position `pos`. `reference_attitude` is required by the reference method. InputError when
+/// the log is shorter than the window or has no accelerometer.
+AlignmentResult align(const ImuLog& log, const Geodetic& pos, const AlignmentOptions& options,
                       const std::optional<Attitude>& reference_attitude = std::nullopt);
 
 }  // namespace fogcal::nav

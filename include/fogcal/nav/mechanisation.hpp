@@ -34,7 +34,9 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "fogcal/nav/earth.hpp"
+#include "fogcal/geo/earth.hpp"
+#include "fogcal/geo/geodetic.hpp"
+#include "fogcal/geo/rotation.hpp"
 
 namespace fogcal::nav {
 
@@ -43,7 +45,7 @@ struct NavState {
   double t_s = 0.0;
   Eigen::Quaterniond q_bn = Eigen::Quaterniond::Identity();  ///< C_b^n (body RFU -> ENU)
   Eigen::Vector3d vel_enu_mps = Eigen::Vector3d::Zero();     ///< ENU velocity, m/s
-  Eigen::Vector3d pos = Eigen::Vector3d::Zero();             ///< lat_rad, lon_rad, h_m
+  Geodetic pos;
 };
 
 enum class VerticalChannel {
@@ -64,22 +66,6 @@ struct MechanisationOptions {
 
   void validate() const;  ///< OptionError naming the field
 };
-
-/// Rotation vector -> unit quaternion (Taylor series for small angles: no cancellation).
-inline Eigen::Quaterniond quaternion_from_rotation_vector(const Eigen::Vector3d& phi) {
-  const double n2 = phi.squaredNorm();
-  double c = 0.0;
-  double s = 0.0;  // sin(|phi|/2) / |phi|
-  if (n2 < 1e-6) {
-    c = 1.0 - n2 / 8.0 + n2 * n2 / 384.0;
-    s = 0.5 - n2 / 48.0 + n2 * n2 / 3840.0;
-  } else {
-    const double n = std::sqrt(n2);
-    c = std::cos(0.5 * n);
-    s = std::sin(0.5 * n) / n;
-  }
-  return Eigen::Quaterniond(c, s * phi.x(), s * phi.y(), s * phi.z());
-}
 
 /// Two-sample coning correction: phi = dtheta_k + (1/12) dtheta_{k-1} x dtheta_k.
 inline Eigen::Vector3d coning_rotation_vector(const Eigen::Vector3d& dtheta_prev,
@@ -121,7 +107,7 @@ class Mechanisation {
   Eigen::Vector3d prev_dtheta_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d prev_dv_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d prev_vel_ = Eigen::Vector3d::Zero();  ///< v_{k-2} for the midpoint
-  Eigen::Vector3d prev_pos_ = Eigen::Vector3d::Zero();  ///< pos_{k-2}
+  Geodetic prev_pos_;                                   ///< pos_{k-2}
   double h_ref_ = 0.0;
 };
 

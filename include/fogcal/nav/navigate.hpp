@@ -26,7 +26,7 @@
 
 #include "fogcal/io/imu_csv.hpp"
 #include "fogcal/io/imu_log.hpp"
-#include "fogcal/io/reference_csv.hpp"
+#include "fogcal/io/trajectory_log.hpp"
 #include "fogcal/model/coefficients.hpp"
 #include "fogcal/nav/alignment.hpp"
 #include "fogcal/nav/mechanisation.hpp"
@@ -37,9 +37,9 @@ namespace fogcal::nav {
 struct NavigateOptions {
   AlignmentOptions alignment;
   MechanisationOptions mechanisation;
-  /// Initial position (lat_deg, lon_deg, h_m). Default: the log header, else the reference at
-  /// the start time; OptionError when neither exists.
-  std::optional<Eigen::Vector3d> initial_position;
+  /// Initial position. Default: the log header, else the reference at the start time;
+  /// OptionError when neither exists.
+  std::optional<Geodetic> initial_position;
   /// Attitude for the reference alignment. Default: the reference CSV's attitude at the start,
   /// else the log header.
   std::optional<Attitude> reference_attitude;
@@ -51,12 +51,12 @@ struct NavigateOptions {
 
 struct NavigateResult {
   AlignmentResult alignment;
-  std::vector<NavPoint> trajectory;  ///< from the end of alignment, every output_interval_s
+  TrajectoryLog trajectory;  ///< from the end of alignment, every output_interval_s
   PositionErrors errors;
   std::string error_reference;  ///< "start position" or the reference's source
-  Eigen::Vector3d initial_position = Eigen::Vector3d::Zero();  ///< lat_deg, lon_deg, h_m
-  double duration_s = 0.0;                                     ///< navigation time after alignment
-  std::size_t samples = 0;                                     ///< samples navigated
+  Geodetic initial_position;
+  double duration_s = 0.0;  ///< navigation time after alignment
+  std::size_t samples = 0;  ///< samples navigated
   double wall_s = 0.0;
 
   std::string summary() const;  ///< one line
@@ -74,14 +74,14 @@ ImuLog compensate_log(const RawImuLog& log, const Coefficients* gyro, std::size_
 
 /// Navigates a raw log with a gyro coefficient set (nullptr: identity; required for raw outputs).
 NavigateResult navigate(const RawImuLog& log, const Coefficients* gyro,
-                        const NavigateOptions& options, const ReferenceLog* reference = nullptr);
+                        const NavigateOptions& options, const TrajectoryLog* reference = nullptr);
 /// Navigates SI increments (PSINS logs, text increments, ideal simulations).
 NavigateResult navigate(const ImuLog& log, const NavigateOptions& options,
-                        const ReferenceLog* reference = nullptr);
+                        const TrajectoryLog* reference = nullptr);
 /// One run per coefficient set, in parallel; results in the order of `sets`.
 std::vector<NavigateResult> navigate_each(const RawImuLog& log,
                                           const std::vector<Coefficients>& sets,
                                           const NavigateOptions& options,
-                                          const ReferenceLog* reference = nullptr);
+                                          const TrajectoryLog* reference = nullptr);
 
 }  // namespace fogcal::nav

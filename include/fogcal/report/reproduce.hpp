@@ -25,7 +25,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "fogcal/calib/mcs_study.hpp"
-#include "fogcal/io/reference_csv.hpp"
+#include "fogcal/io/trajectory_log.hpp"
 #include "fogcal/model/coefficients.hpp"
 #include "fogcal/nav/navigate.hpp"
 
@@ -61,9 +61,9 @@ struct NavExperiment {
   std::vector<nav::NavigateResult> runs;  ///< in the order of ReproduceResult::sets
   /// The same trajectory simulated without any noise (coefficient errors alone).
   std::vector<nav::NavigateResult> runs_noise_free;
-  Attitude attitude;  ///< initial body attitude of the trajectory
-  double lat_deg = 0.0;
-  ReferenceLog reference;  ///< the DGPS reference (lake), empty for static
+  Attitude attitude;        ///< initial body attitude of the trajectory
+  Geodetic site;            ///< where the trajectory starts
+  TrajectoryLog reference;  ///< the DGPS reference (lake), empty for static
   double wall_s = 0.0;
 };
 

@@ -21,7 +21,7 @@
 
 #include "fogcal/io/imu_csv.hpp"
 #include "fogcal/io/imu_log.hpp"
-#include "fogcal/io/reference_csv.hpp"
+#include "fogcal/io/trajectory_log.hpp"
 #include "fogcal/model/coefficients.hpp"
 #include "fogcal/sim/gyro_noise.hpp"
 #include "fogcal/sim/trajectory.hpp"
@@ -60,9 +60,9 @@ struct ImuSimOptions {
 };
 
 struct ImuSimResult {
-  RawImuLog imu;       ///< raw outputs
-  ReferenceLog truth;  ///< with velocity and attitude
-  ReferenceLog gnss;   ///< empty when disabled
+  RawImuLog imu;        ///< raw outputs
+  TrajectoryLog truth;  ///< with velocity and attitude
+  TrajectoryLog gnss;   ///< empty when disabled
   TrajectorySpec spec;
 };
 
@@ -70,7 +70,7 @@ ImuSimResult simulate_imu(const TrajectorySpec& spec, const ImuSimOptions& optio
 
 /// Perfect SI increments along a trajectory (no sensor model), with the truth every
 /// truth_interval_s in `truth` when given.
-ImuLog simulate_ideal_increments(const TrajectorySpec& spec, ReferenceLog* truth = nullptr,
+ImuLog simulate_ideal_increments(const TrajectorySpec& spec, TrajectoryLog* truth = nullptr,
                                  double truth_interval_s = 1.0);
 
 }  // namespace fogcal

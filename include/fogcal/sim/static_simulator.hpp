@@ -21,8 +21,8 @@ namespace fogcal {
 
 struct StaticSimOptions {
   Coefficients truth = Coefficients::paper_preset();
-  double lat_deg = 45.7;
-  std::vector<Attitude> attitudes;  ///< empty = the 24 cube attitudes
+  Geodetic site = Geodetic::from_degrees(45.7, 126.6, 0.0);  ///< the HEU laboratory
+  std::vector<Attitude> attitudes;                           ///< empty = the 24 cube attitudes
   double dwell_s = 300.0;
   double rate_hz = 100.0;
   GyroNoiseOptions noise;

@@ -14,7 +14,7 @@
 /// the track is horizontal, v^n = s (-sin psi_b, cos psi_b, 0) with the base heading psi_b (yaw
 /// positive counter-clockwise, so heading 0 = north, 90 = west); the body attitude is the base
 /// attitude plus the oscillations. Position integrates v^n through the Earth model of
-/// nav/earth.hpp (RK4). The gyro and accelerometer see
+/// geo/earth.hpp (RK4). The gyro and accelerometer see
 ///   w_ib^b = w_nb^b(Euler rates) + C_n^b (w_ie^n + w_en^n),
 ///   f^b    = C_n^b (dv^n/dt + (2 w_ie^n + w_en^n) x v^n - g^n),
 /// integrated over each sample interval by Simpson's rule, so the increments are what an ideal
@@ -30,7 +30,8 @@
 #include <Eigen/Core>
 #include <nlohmann/json_fwd.hpp>
 
-#include "fogcal/model/static_positions.hpp"
+#include "fogcal/geo/attitude.hpp"
+#include "fogcal/geo/geodetic.hpp"
 
 namespace fogcal {
 
@@ -58,10 +59,8 @@ struct Segment {
 
 struct TrajectorySpec {
   std::string name = "custom";
-  double lat_deg = 45.7;
-  double lon_deg = 126.6;
-  double h_m = 0.0;
-  Attitude initial;  ///< base attitude at t = 0
+  Geodetic origin = Geodetic::from_degrees(45.7, 126.6, 0.0);  ///< position at t = 0
+  Attitude initial;                                            ///< base attitude at t = 0
   double initial_speed_mps = 0.0;
   double rate_hz = 100.0;  ///< IMU sample rate
   std::vector<Segment> segments;
@@ -91,7 +90,7 @@ struct TruthSample {
   Attitude attitude;
   Eigen::Matrix3d c_bn = Eigen::Matrix3d::Identity();
   Eigen::Vector3d vel_enu_mps = Eigen::Vector3d::Zero();
-  Eigen::Vector3d pos = Eigen::Vector3d::Zero();  ///< lat_rad, lon_rad, h_m
+  Geodetic pos;
 };
 
 /// Sequential generator: `next` returns the ideal increments of the next sample interval and
@@ -126,7 +125,8 @@ class TrajectoryGenerator {
   bool seg_constant_ = false;  ///< closed-form segment (static, no oscillation)
   Eigen::Vector3d const_dtheta_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d const_dv_ = Eigen::Vector3d::Zero();
-  Eigen::Vector3d pos_ = Eigen::Vector3d::Zero();  ///< truth position at t_k
+  Eigen::Vector3d pos_ =
+      Eigen::Vector3d::Zero();  ///< truth (lat_rad, lon_rad, h_m) at t_k: RK4 state
 };
 
 }  // namespace fogcal

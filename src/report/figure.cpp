@@ -1,4 +1,4 @@
-#include "fogcal/io/gnuplot.hpp"
+#include "fogcal/report/figure.hpp"
 
 #include <cstdlib>
 #include <fstream>
@@ -8,7 +8,7 @@
 #include "fogcal/core/error.hpp"
 #include "fogcal/core/output_file.hpp"
 
-namespace fogcal {
+namespace fogcal::report {
 
 namespace fs = std::filesystem;
 
@@ -115,4 +115,4 @@ void write_figure(const Figure& fig, const fs::path& stem, bool force) {
   }
 }
 
-}  // namespace fogcal
+}  // namespace fogcal::report

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace fogcal {
+namespace fogcal::report {
 
 struct Series {
   std::string name;
@@ -36,4 +36,4 @@ void write_figure(const Figure& fig, const std::filesystem::path& stem, bool for
 /// True when a usable `gnuplot` is on PATH.
 bool gnuplot_available();
 
-}  // namespace fogcal
+}  // namespace fogcal::report

@@ -13,26 +13,27 @@
 #include <nlohmann/json.hpp>
 
 #include "fogcal/calib/mcs_study.hpp"
-#include "fogcal/io/gnuplot.hpp"
+#include "fogcal/report/figure.hpp"
 
-namespace fogcal::calib {
+namespace fogcal::report {
 
 /// JSON: truth, preset, crlb, observability, scenario, methods.<name>.{parameters, std, rmse,
 /// relative_error, observable, evaluations_per_run, wall_s}.
-nlohmann::ordered_json mcs_study_json(const McsStudyResult& r);
+nlohmann::ordered_json mcs_study_json(const calib::McsStudyResult& r);
 
 /// Markdown with one Table 3 per method.
-std::string table3_markdown(const McsStudyResult& r);
+std::string table3_markdown(const calib::McsStudyResult& r);
 
 /// (file stem, figure) pairs: fig1_scale_factors, fig2_biases, fig3_misalignments,
 /// fig4_indicator (the last only when traces were run).
-std::vector<std::pair<std::string, Figure>> mcs_figures(const McsStudyResult& r);
+std::vector<std::pair<std::string, Figure>> mcs_figures(const calib::McsStudyResult& r);
 
 /// Every file write_mcs_figures would create in `dir` (for checking before the computation).
 std::vector<std::filesystem::path> mcs_figure_paths(const std::filesystem::path& dir,
                                                     bool with_traces);
 
 /// Writes all figures (CSV, .gp, PNG) into `dir`.
-void write_mcs_figures(const McsStudyResult& r, const std::filesystem::path& dir, bool force);
+void write_mcs_figures(const calib::McsStudyResult& r, const std::filesystem::path& dir,
+                       bool force);
 
-}  // namespace fogcal::calib
+}  // namespace fogcal::report

@@ -1,4 +1,4 @@
-#include "fogcal/calib/mcs_report.hpp"
+#include "fogcal/report/mcs_report.hpp"
 
 #include <cmath>
 
@@ -6,7 +6,9 @@
 
 #include "fogcal/core/error.hpp"
 
-namespace fogcal::calib {
+namespace fogcal::report {
+
+using namespace calib;  // this file renders calib results throughout
 
 namespace {
 
@@ -43,7 +45,7 @@ nlohmann::ordered_json mcs_study_json(const McsStudyResult& r) {
   j["phases"] = std::string(to_string(r.mode));
   j["runs"] = r.runs;
   j["seed"] = r.seed;
-  j["scenario"] = {{"lat_deg", r.scenario.lat_deg},
+  j["scenario"] = {{"lat_deg", r.scenario.site.lat_deg()},
                    {"dwell_s", r.scenario.dwell_s},
                    {"positions", r.observability.positions},
                    {"noise",
@@ -104,7 +106,7 @@ std::string table3_markdown(const McsStudyResult& r) {
       "Scenario: {} positions, {} deg N, {} s dwell, ARW {} deg/sqrt(h), bias instability {} "
       "deg/h (tau {} s), scale-factor jitter {} ppm. Observability: rank {} of 12, condition "
       "{:.3g}; Egxy-Egyx, Egxz-Egzx, Egyz-Egzy are unobservable.\n\n",
-      r.observability.positions, r.scenario.lat_deg, r.scenario.dwell_s,
+      r.observability.positions, r.scenario.site.lat_deg(), r.scenario.dwell_s,
       r.scenario.noise.arw_deg_rth, r.scenario.noise.bias_instability_dph,
       r.scenario.noise.bias_corr_s, r.scenario.noise.sf_jitter_ppm, r.observability.rank,
       r.observability.condition_number);
@@ -215,4 +217,4 @@ void write_mcs_figures(const McsStudyResult& r, const std::filesystem::path& dir
   for (const auto& [stem, fig] : mcs_figures(r)) write_figure(fig, dir / stem, force);
 }
 
-}  // namespace fogcal::calib
+}  // namespace fogcal::report

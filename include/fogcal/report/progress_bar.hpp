@@ -7,7 +7,7 @@
 #include <chrono>
 #include <string>
 
-namespace fogcal::calib {
+namespace fogcal::report {
 
 class ProgressBar {
  public:
@@ -44,4 +44,4 @@ class ProgressBar {
   bool shown_ = false;
 };
 
-}  // namespace fogcal::calib
+}  // namespace fogcal::report

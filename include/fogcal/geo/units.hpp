@@ -1,7 +1,8 @@
 /// @file
-/// Physical constants and unit conversions. Inside the library SI is used (rad, rad/s, s, m)
-/// unless a name says otherwise (`_dph` = degrees per hour, `_deg`, `_dprh` = deg/sqrt(h)).
-/// The FOG coefficients keep the paper's units: K in output units per deg/h, w0 in deg/h.
+/// Unit conversions, defined once. Inside the library SI is used (rad, rad/s, s, m) unless a
+/// name says otherwise (`_dph` = degrees per hour, `_deg`, `_deg_rth` = deg/sqrt(h), `_ug` =
+/// micro-g). The FOG coefficients keep the paper's units: K in output units per deg/h, w0 in
+/// deg/h. The Earth's constants (rate, ellipsoid, gravity) are in geo/earth.hpp.
 #pragma once
 
 #include <numbers>
@@ -13,10 +14,9 @@ inline constexpr double kDeg = kPi / 180.0;                 ///< one degree in r
 inline constexpr double kHour = 3600.0;                     ///< one hour in s
 inline constexpr double kDph = kDeg / kHour;                ///< one deg/h in rad/s
 inline constexpr double kArcsec = kDeg / 3600.0;            ///< one arcsecond in rad
-inline constexpr double kEarthRate = 7.292115e-5;           ///< WGS-84 Earth rate, rad/s
-inline constexpr double kEarthRateDph = kEarthRate / kDph;  ///< 15.041067... deg/h
 inline constexpr double kNauticalMile = 1852.0;             ///< m
-inline constexpr double kMicroG = 1e-6 * 9.80665;           ///< one micro-g in m/s^2
+inline constexpr double kStandardGravity = 9.80665;         ///< g0 (CGPM 1901), m/s^2
+inline constexpr double kMicroG = 1e-6 * kStandardGravity;  ///< one micro-g in m/s^2
 
 constexpr double deg_to_rad(double deg) {
   return deg * kDeg;
