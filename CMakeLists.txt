@@ -86,15 +86,17 @@ endfunction()
 set(FOGCAL_MODULES)
 function(fogcal_add_module name)
   cmake_parse_arguments(ARG "" "" "PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
-  file(GLOB sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${name}/*.cpp)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${name}/*.cpp)
   if(NOT sources)  # a module still being written: keep the target valid
     set(sources ${CMAKE_BINARY_DIR}/empty_${name}.cpp)
     file(WRITE ${sources} "")
   endif()
   add_library(fogcal_${name} STATIC ${sources})
   add_library(fogcal::${name} ALIAS fogcal_${name})
+  # Public headers in include/; internal ones (detail) under src/, seen only inside the build.
   target_include_directories(fogcal_${name} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-                                                  $<INSTALL_INTERFACE:include>)
+                                                  $<INSTALL_INTERFACE:include>
+                             PRIVATE ${PROJECT_SOURCE_DIR}/src)
   target_compile_features(fogcal_${name} PUBLIC cxx_std_20)
   target_link_libraries(fogcal_${name} PUBLIC ${ARG_PUBLIC_DEPS}
                         PRIVATE ${ARG_PRIVATE_DEPS} $<BUILD_INTERFACE:fogcal_warnings>)

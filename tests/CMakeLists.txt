@@ -16,6 +16,7 @@ foreach(module IN LISTS FOGCAL_TEST_MODULES)
       # Every test program may build data with the simulator (a foundation module).
       target_link_libraries(fogcal_${module}_tests PRIVATE ${lib} fogcal_sim GTest::gtest_main fmt::fmt
                             TBB::tbb fogcal_warnings)
+      target_include_directories(fogcal_${module}_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
       fogcal_use_pch(fogcal_${module}_tests test <gtest/gtest.h>)
       target_compile_definitions(fogcal_${module}_tests PRIVATE
         FOGCAL_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"

@@ -11,12 +11,14 @@
 #include "fogcal/core/output_file.hpp"
 #include "fogcal/geo/units.hpp"
 #include "fogcal/io/imu_csv.hpp"
+#include "fogcal/io/imu_reader.hpp"
 #include "fogcal/io/increments_text.hpp"
 #include "fogcal/io/psins_imu.hpp"
 #include "fogcal/io/reference_csv.hpp"
 #include "fogcal/model/coefficients.hpp"
 #include "fogcal/nav/navigate.hpp"
 #include "fogcal/report/nav_figures.hpp"
+#include "fogcal/report/nav_report.hpp"
 
 namespace fogcal::cli {
 
@@ -38,22 +40,6 @@ struct NavigateArgs {
   bool force = false;
 };
 
-RawImuLog load_imu(const NavigateArgs& a) {
-  std::string fmt_name = a.format;
-  if (fmt_name == "auto") {
-    const std::string ext = std::filesystem::path(a.imu).extension().string();
-    if (ext == ".imu")
-      fmt_name = "psins";
-    else if (is_imu_csv(a.imu))
-      fmt_name = "imu-csv";
-    else
-      fmt_name = "increments";
-  }
-  if (fmt_name == "psins") return raw_from_imu_log(read_psins_imu(a.imu));
-  if (fmt_name == "imu-csv") return read_imu_csv(a.imu);
-  return raw_from_imu_log(read_increments_text(a.imu));
-}
-
 void run(const NavigateArgs& a) {
   if (!a.out.empty()) check_output_path(a.out, a.force);
   if (!a.json.empty()) check_output_path(a.json, a.force);
@@ -65,7 +51,9 @@ void run(const NavigateArgs& a) {
       for (const char* ext : {".png", ".csv", ".gp"}) check_output_path(s + ext, a.force);
     }
   }
-  const RawImuLog log = load_imu(a);
+  const std::unique_ptr<ImuReader> reader =
+      open_imu_reader(a.imu, parse_enum(kImuFormatNames, a.format, "--format"));
+  const ImuHeader& log = reader->header();
   std::optional<Coefficients> c;
   if (!a.coefficients.empty()) c = read_coefficients(a.coefficients);
   std::optional<TrajectoryLog> ref;
@@ -81,17 +69,26 @@ void run(const NavigateArgs& a) {
       throw CLI::ValidationError("--position", "expects LAT_DEG LON_DEG H_M");
     o.initial_position = Geodetic::from_degrees(a.position[0], a.position[1], a.position[2]);
   }
-  fmt::print("{}: {} samples at {} s, {}{}\n", a.imu, log.size(), log.dt_s,
+  fmt::print("{}: samples at {} s, {}{}\n", a.imu, log.dt_s,
              c ? "coefficients " + a.coefficients : std::string("no coefficients (identity)"),
              ref ? ", reference " + a.reference : std::string());
-  const nav::NavigateResult r = nav::navigate(log, c ? &*c : nullptr, o, ref ? &*ref : nullptr);
+  // The trajectory streams into --out as it is computed; it is kept in memory only for the
+  // trajectory plot.
+  o.keep_trajectory = !a.plot.empty() && ref;
+  std::optional<ReferenceCsvWriter> out;
+  if (!a.out.empty()) out.emplace(a.out, a.force, true, true);
+  const nav::TrajectorySink sink = [&](std::size_t, const TrajectoryPoint& p) {
+    if (out) out->write(p);
+  };
+  const nav::NavigateResult r = std::move(
+      nav::navigate_stream(*reader, {c ? &*c : nullptr}, o, ref ? &*ref : nullptr, sink).front());
   fmt::print("{}\n{}\n", r.alignment.summary(), r.summary());
-  if (!a.out.empty()) {
-    write_reference_csv(a.out, r.trajectory, a.force);
+  if (out) {
+    out->commit();
     fmt::print("wrote {}\n", a.out);
   }
   if (!a.json.empty()) {
-    nlohmann::json j = nav::summary_json(r);
+    nlohmann::ordered_json j = report::navigate_json(r);
     j["imu"] = a.imu;
     j["coefficients"] = a.coefficients;
     j["reference"] = a.reference;
@@ -122,8 +119,8 @@ void register_navigate(CLI::App& app) {
       "Navigate an IMU log (fogcal IMU CSV, PSINS .imu or FRD increments text) with "
       "a gyro coefficient set and report the positioning errors");
   sub->add_option("IMU", args->imu, "IMU log")->required()->check(CLI::ExistingFile);
-  sub->add_option("--format", args->format, "auto | imu-csv | psins | increments")
-      ->check(CLI::IsMember({"auto", "imu-csv", "psins", "increments"}))
+  sub->add_option("--format", args->format, enum_choices(kImuFormatNames))
+      ->check(CLI::IsMember(enum_names(kImuFormatNames)))
       ->capture_default_str();
   sub->add_option("--coefficients", args->coefficients,
                   "Gyro coefficients JSON (required for raw outputs; for logs in physical units "

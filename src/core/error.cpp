@@ -11,8 +11,16 @@ void throw_input_error(std::string_view file, long line, std::string_view what) 
   throw InputError(fmt::format("{}: {}", file, what));
 }
 
+void throw_input_error(std::string_view file, long line, long column, std::string_view what) {
+  throw InputError(fmt::format("{}:{}:{}: {}", file, line, column, what));
+}
+
 void throw_option_error(std::string_view field, std::string_view what) {
   throw OptionError(fmt::format("option '{}': {}", field, what));
+}
+
+void throw_unknown_name(std::string_view field, std::string_view text, std::string_view choices) {
+  throw_option_error(field, fmt::format("'{}' is not one of {}", text, choices));
 }
 
 void require_in_range(std::string_view field, double value, double lo, double hi) {

@@ -12,6 +12,10 @@ namespace fogcal {
 
 namespace fs = std::filesystem;
 
+namespace {
+constexpr std::size_t kFlushBytes = 1u << 20;
+}
+
 void check_output_path(const fs::path& path, bool force) {
   if (path.empty()) throw InputError("output path is empty");
   std::error_code ec;
@@ -25,27 +29,50 @@ void check_output_path(const fs::path& path, bool force) {
   }
 }
 
-void write_text_file(const fs::path& path, std::string_view content, bool force) {
-  check_output_path(path, force);
-  fs::path tmp = path;
-  tmp += ".tmp-fogcal";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw_input_error(path.string(), 0, "cannot be written");
-    out.write(content.data(), static_cast<std::streamsize>(content.size()));
-    out.flush();
-    if (!out) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw_input_error(path.string(), 0, "write failed");
-    }
+AtomicOutputFile::AtomicOutputFile(fs::path path, bool force) : path_(std::move(path)) {
+  check_output_path(path_, force);
+  tmp_ = path_;
+  tmp_ += ".tmp-fogcal";
+  file_ = std::fopen(tmp_.c_str(), "wb");
+  if (file_ == nullptr) throw_input_error(path_.string(), 0, "cannot be written");
+  buffer_.reserve(kFlushBytes + 4096);
+}
+
+AtomicOutputFile::~AtomicOutputFile() {
+  if (file_ != nullptr) std::fclose(file_);
+  if (!committed_) {
+    std::error_code ec;
+    fs::remove(tmp_, ec);
   }
+}
+
+void AtomicOutputFile::flush() {
+  if (!buffer_.empty()) {
+    ok_ = ok_ && std::fwrite(buffer_.data(), 1, buffer_.size(), file_) == buffer_.size();
+    buffer_.clear();
+  }
+}
+
+void AtomicOutputFile::write(std::string_view text) {
+  buffer_.append(text);
+  if (buffer_.size() >= kFlushBytes) flush();
+}
+
+void AtomicOutputFile::commit() {
+  flush();
+  const bool closed = std::fclose(file_) == 0;
+  file_ = nullptr;
+  if (!ok_ || !closed) throw_input_error(path_.string(), 0, "write failed (disk full?)");
   std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw_input_error(path.string(), 0, "cannot be renamed into place");
-  }
+  fs::rename(tmp_, path_, ec);
+  if (ec) throw_input_error(path_.string(), 0, "cannot be renamed into place");
+  committed_ = true;
+}
+
+void write_text_file(const fs::path& path, std::string_view content, bool force) {
+  AtomicOutputFile out(path, force);
+  out.write(content);
+  out.commit();
 }
 
 std::string read_text_file(const fs::path& path) {

@@ -6,45 +6,41 @@
 
 #include "fogcal/core/error.hpp"
 #include "fogcal/core/output_file.hpp"
-#include "fogcal/io/csv_reader.hpp"
+#include "io/detail/csv_reader.hpp"
 
 namespace fogcal {
 
 StaticPositions read_positions_csv(const std::filesystem::path& path) {
-  const CsvTable t = read_csv(path, {"position", "dwell_s", "Ngx", "Ngy", "Ngz"},
-                              {"roll_deg", "pitch_deg", "yaw_deg"});
+  io::detail::CsvReader t(path, {"position", "dwell_s", "Ngx", "Ngy", "Ngz"},
+                          {"roll_deg", "pitch_deg", "yaw_deg"});
   const int c_pos = t.column("position"), c_dwell = t.column("dwell_s");
   const int c_n[3] = {t.column("Ngx"), t.column("Ngy"), t.column("Ngz")};
   const int c_att[3] = {t.column("roll_deg"), t.column("pitch_deg"), t.column("yaw_deg")};
   const int att_cols = (c_att[0] >= 0) + (c_att[1] >= 0) + (c_att[2] >= 0);
-  if (att_cols != 0 && att_cols != 3) {
-    throw_input_error(t.source, 1, "give all of roll_deg,pitch_deg,yaw_deg or none");
-  }
+  if (att_cols != 0 && att_cols != 3) t.fail("give all of roll_deg,pitch_deg,yaw_deg or none");
   StaticPositions p;
-  const auto n = static_cast<Eigen::Index>(t.rows.size());
-  p.N.resize(n, 3);
   if (att_cols == 3) p.attitudes.emplace();
-  std::set<std::string> seen;
-  for (std::size_t r = 0; r < t.rows.size(); ++r) {
-    const std::string& label = t.rows[r][static_cast<std::size_t>(c_pos)];
-    if (label.empty()) throw_input_error(t.source, t.line[r], "column 'position': empty label");
-    if (!seen.insert(label).second) {
-      throw_input_error(t.source, t.line[r], fmt::format("position '{}' appears twice", label));
-    }
-    p.labels.push_back(label);
-    const double dwell = t.number(r, c_dwell);
-    if (!(dwell > 0.0)) {
-      throw_input_error(t.source, t.line[r],
-                        fmt::format("column 'dwell_s': must be > 0, got {}", dwell));
-    }
+  std::vector<Eigen::Vector3d> n;
+  std::set<std::string, std::less<>> seen;
+  while (t.next()) {
+    const std::string_view label = t.field(c_pos);
+    if (label.empty()) t.fail("column 'position': empty label");
+    if (!seen.emplace(label).second) t.fail(fmt::format("position '{}' appears twice", label));
+    p.labels.emplace_back(label);
+    const double dwell = t.number(c_dwell);
+    if (!(dwell > 0.0))
+      t.fail_at(c_dwell, fmt::format("column 'dwell_s': must be > 0, got {}", dwell));
     p.dwell_s.push_back(dwell);
-    for (int a = 0; a < 3; ++a) p.N(static_cast<Eigen::Index>(r), a) = t.number(r, c_n[a]);
+    n.emplace_back(t.number(c_n[0]), t.number(c_n[1]), t.number(c_n[2]));
     if (p.attitudes) {
-      p.attitudes->push_back({t.number(r, c_att[0]), t.number(r, c_att[1]), t.number(r, c_att[2])});
+      p.attitudes->push_back({t.number(c_att[0]), t.number(c_att[1]), t.number(c_att[2])});
     }
   }
+  if (t.rows() == 0) t.fail("header but no data rows");
+  p.N.resize(static_cast<Eigen::Index>(n.size()), 3);
+  for (std::size_t k = 0; k < n.size(); ++k) p.N.row(static_cast<Eigen::Index>(k)) = n[k];
   if (p.size() < 9) {
-    throw_input_error(t.source, 0,
+    throw_input_error(t.source(), 0,
                       fmt::format("{} positions; at least 9 are needed to determine the 9 "
                                   "observable coefficient combinations",
                                   p.size()));

@@ -4,42 +4,40 @@
 
 #include "fogcal/core/error.hpp"
 #include "fogcal/core/output_file.hpp"
-#include "fogcal/io/csv_reader.hpp"
+#include "io/detail/csv_reader.hpp"
 
 namespace fogcal {
 
 SampleLog read_samples_csv(const std::filesystem::path& path) {
-  const CsvTable t = read_csv(path, {"t", "Ngx", "Ngy", "Ngz"}, {"ax", "ay", "az", "position"});
+  io::detail::CsvReader t(path, {"t", "Ngx", "Ngy", "Ngz"}, {"ax", "ay", "az", "position"});
   SampleLog log;
-  log.source = t.source;
-  const auto n = static_cast<Eigen::Index>(t.rows.size());
+  log.source = t.source();
   const int ct = t.column("t");
   const int cn[3] = {t.column("Ngx"), t.column("Ngy"), t.column("Ngz")};
   const int ca[3] = {t.column("ax"), t.column("ay"), t.column("az")};
   const int acc_cols = (ca[0] >= 0) + (ca[1] >= 0) + (ca[2] >= 0);
-  if (acc_cols != 0 && acc_cols != 3)
-    throw_input_error(t.source, 1, "give all of ax,ay,az or none");
+  if (acc_cols != 0 && acc_cols != 3) t.fail("give all of ax,ay,az or none");
   const int cp = t.column("position");
-  log.N.resize(n, 3);
-  if (acc_cols == 3) log.accel.emplace(n, 3);
+  std::vector<double> gyro, accel;
   if (cp >= 0) log.position.emplace();
-  log.t_s.reserve(t.rows.size());
-  for (std::size_t r = 0; r < t.rows.size(); ++r) {
-    const double time = t.number(r, ct);
+  while (t.next()) {
+    const double time = t.number(ct);
     if (!log.t_s.empty() && !(time > log.t_s.back())) {
-      throw_input_error(
-          t.source, t.line[r],
-          fmt::format("column 't': time {} does not increase (previous {})", time, log.t_s.back()));
+      t.fail_at(ct, fmt::format("column 't': time {} does not increase (previous {})", time,
+                                log.t_s.back()));
     }
     log.t_s.push_back(time);
-    const auto k = static_cast<Eigen::Index>(r);
-    for (int a = 0; a < 3; ++a) log.N(k, a) = t.number(r, cn[a]);
-    if (log.accel) {
-      for (int a = 0; a < 3; ++a) (*log.accel)(k, a) = t.number(r, ca[a]);
+    for (int a = 0; a < 3; ++a) gyro.push_back(t.number(cn[a]));
+    if (acc_cols == 3) {
+      for (int a = 0; a < 3; ++a) accel.push_back(t.number(ca[a]));
     }
-    if (cp >= 0) log.position->push_back(t.rows[r][static_cast<std::size_t>(cp)]);
+    if (cp >= 0) log.position->emplace_back(t.field(cp));
   }
-  if (log.size() < 2) throw_input_error(t.source, 0, "fewer than 2 samples");
+  if (log.size() < 2) throw_input_error(t.source(), 0, "fewer than 2 samples");
+  const auto n = static_cast<Eigen::Index>(log.t_s.size());
+  using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
+  log.N = Eigen::Map<const RowMajor>(gyro.data(), n, 3);
+  if (acc_cols == 3) log.accel = Eigen::Map<const RowMajor>(accel.data(), n, 3);
   return log;
 }
 

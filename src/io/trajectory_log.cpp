@@ -29,9 +29,9 @@ double wrap_deg(double a) {
 
 void TrajectoryLog::append(const TrajectoryPoint& p) {
   if (!points_.empty() && !(p.t_s > points_.back().t_s)) {
-    throw_input_error(source_, 0,
-                      fmt::format("time {} does not increase (previous {})", p.t_s,
-                                  points_.back().t_s));
+    throw_input_error(
+        source_, 0,
+        fmt::format("time {} does not increase (previous {})", p.t_s, points_.back().t_s));
   }
   points_.push_back(p);
 }

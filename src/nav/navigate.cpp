@@ -1,14 +1,15 @@
 #include "fogcal/nav/navigate.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
 #include <fmt/format.h>
 #include <tbb/parallel_for.h>
-#include <nlohmann/json.hpp>
 
 #include "fogcal/core/error.hpp"
 #include "fogcal/geo/units.hpp"
+#include "fogcal/io/imu_csv.hpp"
 #include "fogcal/model/fog_model.hpp"
 
 namespace fogcal::nav {
@@ -34,202 +35,37 @@ std::string NavigateResult::summary() const {
       errors.max_m, error_reference);
 }
 
-nlohmann::json summary_json(const NavigateResult& r) {
-  nlohmann::json j;
-  j["alignment"] = {{"method", std::string(to_string(r.alignment.method))},
-                    {"roll_deg", r.alignment.attitude.roll_deg},
-                    {"pitch_deg", r.alignment.attitude.pitch_deg},
-                    {"yaw_deg", r.alignment.attitude.yaw_deg},
-                    {"lat_est_deg", r.alignment.lat_est_deg},
-                    {"samples", r.alignment.samples}};
-  j["initial_position"] = {{"lat_deg", r.initial_position.lat_deg()},
-                           {"lon_deg", r.initial_position.lon_deg()},
-                           {"h_m", r.initial_position.h_m}};
-  j["duration_s"] = r.duration_s;
-  j["samples"] = r.samples;
-  j["final_position_error_m"] = r.errors.final_m;
-  j["final_position_error_nmi"] = r.errors.final_m / units::kNauticalMile;
-  j["max_position_error_m"] = r.errors.max_m;
-  j["rms_position_error_m"] = r.errors.rms_m;
-  j["final_north_error_m"] = r.errors.final_north_m;
-  j["final_east_error_m"] = r.errors.final_east_m;
-  j["error_reference"] = r.error_reference;
-  j["wall_s"] = r.wall_s;
-  return j;
+Compensator::Compensator(const ImuHeader& header, const Coefficients* gyro) : header_(header) {
+  header.validate();
+  if (header.gyro_unit == GyroUnit::counts && gyro == nullptr) {
+    throw_option_error("coefficients", fmt::format("'{}' holds raw gyro counts: a coefficient "
+                                                   "set is needed to compensate them",
+                                                   header.source));
+  }
+  if (gyro != nullptr) {
+    gyro->validate("coefficients");
+    map_ = make_compensation_map(gyro->data());
+    have_map_ = true;
+  }
 }
 
-namespace {
-
-// Per-sample increments of a raw log with one coefficient set; no allocation.
-class RawSource {
- public:
-  RawSource(const RawImuLog& log, const Coefficients* gyro) : log_(log) {
-    log.validate();
-    if (log.gyro_unit == GyroUnit::output && gyro == nullptr) {
-      throw_option_error("coefficients", fmt::format("'{}' holds raw gyro outputs: a coefficient "
-                                                     "set is needed to compensate them",
-                                                     log.source));
-    }
-    if (gyro != nullptr) {
-      gyro->validate("coefficients");
-      map_ = make_compensation_map(gyro->data());
-      have_map_ = true;
-    }
-  }
-  std::size_t size() const { return log_.size(); }
-  const std::vector<double>& t_s() const { return log_.t_s; }
-  double dt_s() const { return log_.dt_s; }
-  double interval(std::size_t k) const { return k > 0 ? log_.t_s[k] - log_.t_s[k - 1] : log_.dt_s; }
-  void get(std::size_t k, Eigen::Vector3d& dtheta, Eigen::Vector3d& dv) const {
-    const double T = interval(k);
-    const auto c = static_cast<Eigen::Index>(k);
-    const Eigen::Vector3d g = log_.gyro.col(c);
-    Eigen::Vector3d n;  // output rate or deg/h
-    const bool inc = log_.kind == ImuKind::increment;
-    switch (log_.gyro_unit) {
-      case GyroUnit::output:
-        n = inc ? Eigen::Vector3d(g / T) : g;
-        break;
-      case GyroUnit::dph:
-        n = g;
-        break;
-      case GyroUnit::rad_s:
-        n = g / units::kDph;
-        break;
-      case GyroUnit::rad:
-        n = g / (T * units::kDph);
-        break;
-    }
+void Compensator::apply(const Eigen::Vector3d& g, const Eigen::Vector3d& a, double T,
+                        Eigen::Vector3d& dtheta, Eigen::Vector3d& dv) const {
+  if (!have_map_ && header_.gyro_unit == GyroUnit::rad) {
+    dtheta = g;  // SI increments pass through exactly
+  } else {
+    const Eigen::Vector3d n = gyro_model_rate(header_, g, T);
     Eigen::Vector3d w = n;
     if (have_map_) map_.apply(n.data(), w.data());
     dtheta = w * (units::kDph * T);
-    const Eigen::Vector3d a = log_.accel.col(c);
-    dv = log_.accel_unit == AccelUnit::mps2 ? Eigen::Vector3d(a * T) : a;
   }
-
- private:
-  const RawImuLog& log_;
-  CompensationMap<double> map_{};
-  bool have_map_ = false;
-};
-
-class SiSource {
- public:
-  explicit SiSource(const ImuLog& log) : log_(log) {
-    if (!log.has_accel()) throw_input_error(log.source, 0, "navigation needs accelerometer data");
-  }
-  std::size_t size() const { return log_.size(); }
-  const std::vector<double>& t_s() const { return log_.t_s; }
-  double dt_s() const { return log_.dt_s; }
-  void get(std::size_t k, Eigen::Vector3d& dtheta, Eigen::Vector3d& dv) const {
-    const auto c = static_cast<Eigen::Index>(k);
-    dtheta = log_.dtheta_rad.col(c);
-    dv = log_.dv_mps.col(c);
-  }
-  double interval(std::size_t k) const { return k > 0 ? log_.t_s[k] - log_.t_s[k - 1] : log_.dt_s; }
-
- private:
-  const ImuLog& log_;
-};
-
-template <typename Source>
-NavigateResult run(const Source& src, const std::string& source_name,
-                   const std::optional<Geodetic>& header_pos,
-                   const std::optional<Attitude>& header_att,
-                   const std::optional<Eigen::Vector3d>& header_vel, const NavigateOptions& opt,
-                   const TrajectoryLog* ref) {
-  const auto wall0 = std::chrono::steady_clock::now();
-  opt.validate();
-  if (src.size() < 2) throw_input_error(source_name, 0, "too few samples to navigate");
-  const double t_first = src.t_s().front() - src.dt_s();  // start of the first interval
-  NavigateResult res;
-  // Initial position.
-  if (opt.initial_position) {
-    res.initial_position = *opt.initial_position;
-  } else if (header_pos) {
-    res.initial_position = *header_pos;
-  } else if (ref != nullptr && !ref->empty()) {
-    res.initial_position = ref->position_at(t_first);
-  } else {
-    throw_option_error("initial_position", fmt::format("'{}' states no position: give one "
-                                                       "(--position LAT LON H) or a reference",
-                                                       source_name));
-  }
-  const Geodetic& pos0 = res.initial_position;
-
-  // Alignment on the compensated window.
-  // The alignment window (for the reference method only the latitude-from-sensors estimate
-  // uses it), compensated like the rest of the log.
-  const std::size_t window = std::min<std::size_t>(
-      src.size(), static_cast<std::size_t>(std::llround(opt.alignment.align_s / src.dt_s())));
-  ImuLog win;
-  win.source = source_name;
-  win.dt_s = src.dt_s();
-  win.t_s.assign(src.t_s().begin(), src.t_s().begin() + static_cast<std::ptrdiff_t>(window));
-  win.dtheta_rad.resize(3, static_cast<Eigen::Index>(window));
-  win.dv_mps.resize(3, static_cast<Eigen::Index>(window));
-  for (std::size_t k = 0; k < window; ++k) {
-    Eigen::Vector3d a, b;
-    src.get(k, a, b);
-    win.dtheta_rad.col(static_cast<Eigen::Index>(k)) = a;
-    win.dv_mps.col(static_cast<Eigen::Index>(k)) = b;
-  }
-  std::optional<Attitude> ref_att = opt.reference_attitude;
-  if (!ref_att && ref != nullptr && ref->has_attitude()) ref_att = ref->attitude_at(t_first);
-  if (!ref_att) ref_att = header_att;
-  res.alignment = align(win, pos0, opt.alignment, ref_att);
-
-  // Navigation from the end of the window.
-  NavState s;
-  s.t_s = res.alignment.samples > 0 ? src.t_s()[res.alignment.samples - 1] : t_first;
-  s.q_bn = res.alignment.q_bn;
-  s.pos = pos0;
-  if (opt.alignment.method == AlignmentMethod::reference) {
-    if (ref != nullptr && ref->has_velocity() && ref->size() > 1) {
-      s.vel_enu_mps = ref->velocity_at(t_first);  // the reference at the start
-    } else if (header_vel) {
-      s.vel_enu_mps = *header_vel;
-    }
-  }
-  Mechanisation mech(s, opt.mechanisation);
-  res.trajectory = TrajectoryLog(source_name, true, true);
-  auto record = [&](const NavState& st) {
-    res.trajectory.append({st.t_s, st.pos, st.vel_enu_mps, attitude_from_quaternion(st.q_bn)});
-  };
-  record(mech.state());
-  const std::size_t begin = res.alignment.samples;
-  std::size_t end = src.size();
-  if (opt.max_duration_s > 0.0) {
-    end = std::min(end,
-                   begin + static_cast<std::size_t>(std::llround(opt.max_duration_s / src.dt_s())));
-  }
-  const auto every = std::max<std::size_t>(
-      1, static_cast<std::size_t>(std::llround(opt.output_interval_s / src.dt_s())));
-  Eigen::Vector3d dth;
-  Eigen::Vector3d dv;
-  for (std::size_t k = begin; k < end; ++k) {
-    src.get(k, dth, dv);
-    mech.update(dth, dv, src.interval(k));
-    if ((k + 1 - begin) % every == 0 || k + 1 == end) record(mech.state());
-  }
-  res.samples = end - begin;
-  res.duration_s = mech.state().t_s - s.t_s;
-  if (ref != nullptr && !ref->empty()) {
-    res.errors = position_errors(res.trajectory, *ref);
-    res.error_reference = ref->source().empty() ? "reference" : ref->source();
-  } else {
-    res.errors = position_errors(res.trajectory, res.initial_position);
-    res.error_reference = "start position";
-  }
-  res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  return res;
+  dv = accel_increment_mps(header_, a, T);
 }
-
-}  // namespace
 
 ImuLog compensate_log(const RawImuLog& log, const Coefficients* gyro, std::size_t begin,
                       std::size_t end) {
-  const RawSource src(log, gyro);
+  log.validate();
+  const Compensator comp(log, gyro);
   end = std::min(end, log.size());
   begin = std::min(begin, end);
   ImuLog out;
@@ -238,41 +74,273 @@ ImuLog compensate_log(const RawImuLog& log, const Coefficients* gyro, std::size_
   out.pos0 = log.pos0;
   out.att0 = log.att0;
   out.vel0_enu = log.vel0_enu;
+  out.gravity_mps2 = log.gravity_mps2;
   const auto n = static_cast<Eigen::Index>(end - begin);
   out.t_s.assign(log.t_s.begin() + static_cast<std::ptrdiff_t>(begin),
                  log.t_s.begin() + static_cast<std::ptrdiff_t>(end));
   out.dtheta_rad.resize(3, n);
   out.dv_mps.resize(3, n);
   for (std::size_t k = begin; k < end; ++k) {
+    const auto c = static_cast<Eigen::Index>(k);
+    const double T = k > 0 ? log.t_s[k] - log.t_s[k - 1] : log.dt_s;
     Eigen::Vector3d a, b;
-    src.get(k, a, b);
-    out.dtheta_rad.col(static_cast<Eigen::Index>(k - begin)) = a;
-    out.dv_mps.col(static_cast<Eigen::Index>(k - begin)) = b;
+    comp.apply(log.gyro.col(c), log.accel.col(c), T, a, b);
+    out.dtheta_rad.col(c - static_cast<Eigen::Index>(begin)) = a;
+    out.dv_mps.col(c - static_cast<Eigen::Index>(begin)) = b;
+  }
+  return out;
+}
+
+namespace {
+
+// One coefficient set's navigation, fed sample by sample.
+class SetRun {
+ public:
+  SetRun(const ImuHeader& header, const Coefficients* gyro) : comp_(header, gyro) {}
+
+  // Compensates the alignment window into an SI log.
+  ImuLog window(const ImuHeader& h, const ImuChunk& raw) const {
+    ImuLog w;
+    w.source = h.source;
+    w.dt_s = h.dt_s;
+    w.t_s = raw.t_s;
+    const auto n = static_cast<Eigen::Index>(raw.size());
+    w.dtheta_rad.resize(3, n);
+    w.dv_mps.resize(3, n);
+    for (Eigen::Index k = 0; k < n; ++k) {
+      const double T = k > 0 ? raw.t_s[k] - raw.t_s[k - 1] : h.dt_s;
+      Eigen::Vector3d a, b;
+      comp_.apply(raw.gyro.col(k), raw.accel.col(k), T, a, b);
+      w.dtheta_rad.col(k) = a;
+      w.dv_mps.col(k) = b;
+    }
+    return w;
+  }
+
+  void start(NavigateResult&& r, const NavState& s, const NavigateOptions& opt,
+             const TrajectoryLog* ref, std::size_t every, std::size_t limit, std::size_t set,
+             const TrajectorySink* sink) {
+    res_ = std::move(r);
+    mech_.emplace(s, opt.mechanisation);
+    start_t_ = s.t_s;
+    keep_ = opt.keep_trajectory;
+    every_ = every;
+    limit_ = limit;
+    set_ = set;
+    sink_ = sink;
+    ref_ = ref;
+    res_.trajectory = TrajectoryLog(res_.trajectory.source(), true, true);
+    first_ = point();
+    record(first_);
+  }
+
+  bool done() const { return limit_ > 0 && count_ >= limit_; }
+
+  void step(double t_prev, double t, const Eigen::Vector3d& g, const Eigen::Vector3d& a,
+            double dt_nominal, bool first_sample) {
+    if (done()) return;
+    const double T = first_sample ? dt_nominal : t - t_prev;
+    comp_.apply(g, a, T, dth_, dv_);
+    mech_->update(dth_, dv_, T);
+    ++count_;
+    recorded_last_ = count_ % every_ == 0;
+    if (recorded_last_) record(point());
+  }
+
+  NavigateResult finish() {
+    const TrajectoryPoint last = point();
+    if (!recorded_last_ && count_ > 0) record(last);
+    res_.samples = count_;
+    res_.duration_s = mech_->state().t_s - start_t_;
+    if (ref_ != nullptr && errors_.empty()) {
+      // A reference in another time base would otherwise report a silent 0 m error.
+      throw_input_error(
+          ref_->source(), 0,
+          fmt::format("reference covers t = {} .. {} s but the navigation runs t = {} .. "
+                      "{} s: no common time, errors cannot be computed",
+                      ref_->front().t_s, ref_->back().t_s, first_.t_s, last.t_s));
+    }
+    res_.errors = errors_.finish();
+    return std::move(res_);
+  }
+
+ private:
+  TrajectoryPoint point() const {
+    const NavState& st = mech_->state();
+    return {st.t_s, st.pos, st.vel_enu_mps, attitude_from_quaternion(st.q_bn)};
+  }
+  void record(const TrajectoryPoint& p) {
+    if (keep_) res_.trajectory.append(p);
+    if (sink_ != nullptr && *sink_) (*sink_)(set_, p);
+    if (ref_ == nullptr) {
+      errors_.add(p.t_s, res_.initial_position, p.pos);
+    } else if (p.t_s >= ref_->front().t_s - 1e-9 && p.t_s <= ref_->back().t_s + 1e-9) {
+      errors_.add(p.t_s, ref_->position_at(p.t_s), p.pos);
+    }
+  }
+
+  Compensator comp_;
+  NavigateResult res_;
+  std::optional<Mechanisation> mech_;
+  PositionErrorSeries errors_;
+  const TrajectoryLog* ref_ = nullptr;
+  TrajectoryPoint first_;
+  double start_t_ = 0.0;
+  bool keep_ = true;
+  std::size_t every_ = 1;
+  std::size_t limit_ = 0;
+  std::size_t count_ = 0;
+  std::size_t set_ = 0;
+  bool recorded_last_ = true;
+  const TrajectorySink* sink_ = nullptr;
+  Eigen::Vector3d dth_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d dv_ = Eigen::Vector3d::Zero();
+};
+
+}  // namespace
+
+std::vector<NavigateResult> navigate_stream(ImuReader& reader,
+                                            const std::vector<const Coefficients*>& sets,
+                                            const NavigateOptions& opt, const TrajectoryLog* ref,
+                                            const TrajectorySink& sink,
+                                            const NavigateProgress& progress) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  opt.validate();
+  if (sets.empty()) throw_option_error("coefficients", "give at least one coefficient set");
+  const ImuHeader& h = reader.header();
+  h.validate();
+  if (!h.has_accel) throw_input_error(h.source, 0, "navigation needs accelerometer data");
+  if (ref != nullptr && ref->empty()) ref = nullptr;
+  std::vector<SetRun> runs;
+  runs.reserve(sets.size());
+  for (const Coefficients* c : sets) runs.emplace_back(h, c);  // checks units and coefficients
+
+  // The alignment window, buffered raw (the only part of the log held in memory).
+  const auto window_n = static_cast<std::size_t>(std::llround(opt.alignment.align_s / h.dt_s));
+  ImuChunk window;
+  window.reset(std::min(window_n, kImuChunkSamples));
+  ImuChunk chunk;
+  std::size_t in_chunk = 0;  // next unread sample of `chunk`
+  bool more = true;
+  while (window.size() < window_n && (more = reader.read(chunk, kImuChunkSamples))) {
+    for (in_chunk = 0; in_chunk < chunk.size() && window.size() < window_n; ++in_chunk) {
+      const auto c = static_cast<Eigen::Index>(in_chunk);
+      window.push(chunk.t_s[in_chunk], chunk.gyro.col(c), chunk.accel.col(c));
+    }
+  }
+  if (progress) progress(reader.fraction_read());
+  if (window.size() < 2) throw_input_error(h.source, 0, "too few samples to navigate");
+  const double t_first = window.t_s.front() - h.dt_s;  // start of the first interval
+
+  // Initial position and reference attitude.
+  Geodetic pos0;
+  if (opt.initial_position) {
+    pos0 = *opt.initial_position;
+  } else if (h.pos0) {
+    pos0 = *h.pos0;
+  } else if (ref != nullptr) {
+    pos0 = ref->position_at(t_first);
+  } else {
+    throw_option_error("initial_position", fmt::format("'{}' states no position: give one "
+                                                       "(--position LAT LON H) or a reference",
+                                                       h.source));
+  }
+  std::optional<Attitude> ref_att = opt.reference_attitude;
+  if (!ref_att && ref != nullptr && ref->has_attitude()) ref_att = ref->attitude_at(t_first);
+  if (!ref_att) ref_att = h.att0;
+
+  const auto every = std::max<std::size_t>(
+      1, static_cast<std::size_t>(std::llround(opt.output_interval_s / h.dt_s)));
+  const std::size_t limit =
+      opt.max_duration_s > 0.0 ? static_cast<std::size_t>(std::llround(opt.max_duration_s / h.dt_s))
+                               : 0;
+
+  // Alignment per set on its own compensation of the window, then the start of navigation.
+  std::vector<std::size_t> begin(sets.size());
+  tbb::parallel_for(std::size_t{0}, sets.size(), [&](std::size_t i) {
+    NavigateResult r;
+    r.initial_position = pos0;
+    r.trajectory.set_source(h.source);
+    r.alignment = align(runs[i].window(h, window), pos0, opt.alignment, ref_att);
+    NavState s;
+    s.t_s = r.alignment.samples > 0 ? window.t_s[r.alignment.samples - 1] : t_first;
+    s.q_bn = r.alignment.q_bn;
+    s.pos = pos0;
+    if (opt.alignment.method == AlignmentMethod::reference) {
+      if (ref != nullptr && ref->has_velocity() && ref->size() > 1) {
+        s.vel_enu_mps = ref->velocity_at(t_first);
+      } else if (h.vel0_enu) {
+        s.vel_enu_mps = *h.vel0_enu;
+      }
+    }
+    r.error_reference =
+        ref != nullptr ? (ref->source().empty() ? "reference" : ref->source()) : "start position";
+    begin[i] = r.alignment.samples;
+    runs[i].start(std::move(r), s, opt, ref, every, limit, i, &sink);
+  });
+
+  // Navigation: the rest of the window, then the stream chunk by chunk.
+  tbb::parallel_for(std::size_t{0}, sets.size(), [&](std::size_t i) {
+    for (std::size_t k = begin[i]; k < window.size(); ++k) {
+      const auto c = static_cast<Eigen::Index>(k);
+      runs[i].step(k > 0 ? window.t_s[k - 1] : t_first, window.t_s[k], window.gyro.col(c),
+                   window.accel.col(c), h.dt_s, k == 0);
+    }
+  });
+  double t_last = window.t_s.back();
+  auto all_done = [&] {
+    return std::all_of(runs.begin(), runs.end(), [](const SetRun& r) { return r.done(); });
+  };
+  auto feed = [&](std::size_t from) {
+    const double t0 = t_last;
+    tbb::parallel_for(std::size_t{0}, runs.size(), [&](std::size_t i) {
+      double tp = t0;
+      for (std::size_t k = from; k < chunk.size(); ++k) {
+        const auto c = static_cast<Eigen::Index>(k);
+        runs[i].step(tp, chunk.t_s[k], chunk.gyro.col(c), chunk.accel.col(c), h.dt_s, false);
+        tp = chunk.t_s[k];
+      }
+    });
+    if (chunk.size() > from) t_last = chunk.t_s.back();
+  };
+  if (more && in_chunk < chunk.size()) feed(in_chunk);
+  while (more && !all_done() && (more = reader.read(chunk, kImuChunkSamples))) {
+    feed(0);
+    if (progress) progress(reader.fraction_read());
+  }
+  if (progress) progress(1.0);
+
+  std::vector<NavigateResult> out;
+  out.reserve(runs.size());
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  for (auto& r : runs) {
+    out.push_back(r.finish());
+    out.back().wall_s = wall;
   }
   return out;
 }
 
 NavigateResult navigate(const RawImuLog& log, const Coefficients* gyro,
                         const NavigateOptions& options, const TrajectoryLog* reference) {
-  const RawSource src(log, gyro);
-  return run(src, log.source, log.pos0, log.att0, log.vel0_enu, options, reference);
+  const auto reader = memory_imu_reader(log);
+  return std::move(navigate_stream(*reader, {gyro}, options, reference).front());
 }
 
 NavigateResult navigate(const ImuLog& log, const NavigateOptions& options,
                         const TrajectoryLog* reference) {
-  const SiSource src(log);
-  return run(src, log.source, log.pos0, log.att0, log.vel0_enu, options, reference);
+  if (!log.has_accel()) throw_input_error(log.source, 0, "navigation needs accelerometer data");
+  return navigate(raw_from_imu_log(log), nullptr, options, reference);
 }
 
 std::vector<NavigateResult> navigate_each(const RawImuLog& log,
                                           const std::vector<Coefficients>& sets,
                                           const NavigateOptions& options,
                                           const TrajectoryLog* reference) {
-  options.validate();
-  std::vector<NavigateResult> out(sets.size());
-  tbb::parallel_for(std::size_t{0}, sets.size(),
-                    [&](std::size_t i) { out[i] = navigate(log, &sets[i], options, reference); });
-  return out;
+  std::vector<const Coefficients*> p;
+  for (const auto& c : sets) p.push_back(&c);
+  const auto reader = memory_imu_reader(log);
+  return navigate_stream(*reader, p, options, reference);
 }
 
 }  // namespace fogcal::nav

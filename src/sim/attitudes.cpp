@@ -1,5 +1,6 @@
 #include "fogcal/sim/attitudes.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <random>
 #include <string>
@@ -10,7 +11,7 @@
 #include "fogcal/core/error.hpp"
 #include "fogcal/core/seed.hpp"
 #include "fogcal/geo/units.hpp"
-#include "fogcal/io/csv_reader.hpp"
+#include "fogcal/io/attitudes_csv.hpp"
 
 namespace fogcal {
 
@@ -51,26 +52,18 @@ std::vector<Attitude> random_attitudes(int count, std::uint64_t seed) {
   return out;
 }
 
-std::vector<Attitude> read_attitudes_csv(const std::filesystem::path& path) {
-  const CsvTable t = read_csv(path, {"roll_deg", "pitch_deg", "yaw_deg"}, {"position"});
-  std::vector<Attitude> out;
-  for (std::size_t r = 0; r < t.rows.size(); ++r) {
-    out.push_back({t.number(r, t.column("roll_deg")), t.number(r, t.column("pitch_deg")),
-                   t.number(r, t.column("yaw_deg"))});
-  }
-  return out;
-}
-
 std::vector<Attitude> attitudes_from_spec(std::string_view spec, std::uint64_t seed) {
   if (spec == "24") return cube_attitudes_24();
   if (spec == "12") return cube_attitudes_12();
   if (spec.substr(0, 7) == "random:") {
-    double n = 0;
-    if (!parse_double(spec.substr(7), n) || n < 1 || n > 100000 || n != std::floor(n)) {
+    const std::string_view digits = spec.substr(7);
+    int n = 0;
+    const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), n);
+    if (ec != std::errc() || end != digits.data() + digits.size() || n < 1 || n > 100000) {
       throw_option_error("positions",
                          fmt::format("'{}': expected random:N with N a whole number", spec));
     }
-    return random_attitudes(static_cast<int>(n), seed);
+    return random_attitudes(n, seed);
   }
   return read_attitudes_csv(std::filesystem::path(std::string(spec)));
 }

@@ -121,7 +121,7 @@ ImuSimResult simulate_imu(const TrajectorySpec& spec, const ImuSimOptions& optio
   const std::size_t n = spec.samples();
   const double dt = 1.0 / spec.rate_hz;
   imu.kind = ImuKind::rate;
-  imu.gyro_unit = GyroUnit::output;
+  imu.gyro_unit = GyroUnit::counts;
   imu.accel_unit = AccelUnit::mps2;
   imu.dt_s = dt;
   imu.t_s.resize(n);

@@ -140,7 +140,7 @@ TEST_F(CliNavigate, SimulateTrajectoryWritesImuTruthAndGnss) {
   const Scenario sc = scenario();
   const std::vector<std::string> imu = lines_of(slurp(path("imu.csv")));
   ASSERT_GT(imu.size(), 3u);
-  EXPECT_EQ(imu[0].rfind("# fogcal-imu version=1 kind=rate gyro_unit=output accel_unit=mps2 "
+  EXPECT_EQ(imu[0].rfind("# fogcal-imu version=1 kind=rate gyro_unit=counts accel_unit=m/s^2 "
                          "dt_s=0.02 lat_deg=30.5 lon_deg=114.3 h_m=40",
                          0),
             0u)

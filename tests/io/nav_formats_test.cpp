@@ -69,7 +69,7 @@ TEST_F(NavFormats, ImuCsvRoundTrip) {
   const RawImuLog back = read_imu_csv(p);
   ASSERT_EQ(back.size(), 5u);
   EXPECT_EQ(back.kind, ImuKind::rate);
-  EXPECT_EQ(back.gyro_unit, GyroUnit::output);
+  EXPECT_EQ(back.gyro_unit, GyroUnit::counts);
   EXPECT_LT((back.gyro - log.gyro).cwiseAbs().maxCoeff(), 1e-7);
   EXPECT_LT((back.accel - log.accel).cwiseAbs().maxCoeff(), 1e-11);
   ASSERT_TRUE(back.pos0 && back.att0);

@@ -198,15 +198,6 @@ TEST(SimulateThenNavigate, LakeRunAtTheNoiseLevelWithTheTrueCoefficients) {
   const ImuSimResult sim_a = simulate_imu(spec, so);
   const NavigateResult ra = navigate(sim_a.imu, &so.now, o, &sim_a.gnss);
   EXPECT_LT(ra.errors.max_m, 1500.0 + 2.0 * wgs84::kA * 50e-6) << ra.summary();
-  // Summary keys.
-  const nlohmann::json j = summary_json(rs[0]);
-  for (const char* k : {"duration_s", "samples", "final_position_error_m", "max_position_error_m",
-                        "final_north_error_m", "final_east_error_m", "wall_s"}) {
-    EXPECT_TRUE(j.contains(k)) << k;
-  }
-  for (const char* k : {"roll_deg", "pitch_deg", "yaw_deg", "lat_est_deg", "method"}) {
-    EXPECT_TRUE(j["alignment"].contains(k)) << k;
-  }
 }
 
 }  // namespace

@@ -25,9 +25,16 @@ class OptionError : public std::invalid_argument {
 
 /// "file:line: what" (line <= 0 omits the line).
 [[noreturn]] void throw_input_error(std::string_view file, long line, std::string_view what);
+/// "file:line:column: what".
+[[noreturn]] void throw_input_error(std::string_view file, long line, long column,
+                                    std::string_view what);
 
 /// "option 'field': what".
 [[noreturn]] void throw_option_error(std::string_view field, std::string_view what);
+
+/// "option 'field': 'text' is not one of <choices>".
+[[noreturn]] void throw_unknown_name(std::string_view field, std::string_view text,
+                                     std::string_view choices);
 
 /// Throws OptionError unless lo <= value <= hi (and value is finite).
 void require_in_range(std::string_view field, double value, double lo, double hi);

@@ -25,10 +25,10 @@
 namespace fogcal {
 
 namespace wgs84 {
-inline constexpr double kA = 6378137.0;                   ///< semi-major axis, m
-inline constexpr double kF = 1.0 / 298.257223563;         ///< flattening
-inline constexpr double kE2 = 6.69437999014e-3;           ///< first eccentricity squared
-inline constexpr double kEarthRate = 7.292115e-5;         ///< rad/s
+inline constexpr double kA = 6378137.0;                            ///< semi-major axis, m
+inline constexpr double kF = 1.0 / 298.257223563;                  ///< flattening
+inline constexpr double kE2 = 6.69437999014e-3;                    ///< first eccentricity squared
+inline constexpr double kEarthRate = 7.292115e-5;                  ///< rad/s
 inline constexpr double kEarthRateDph = kEarthRate / units::kDph;  ///< 15.041067... deg/h
 inline constexpr double kGammaE = 9.7803253359;           ///< normal gravity at the equator, m/s^2
 inline constexpr double kSomiglianaK = 0.00193185265241;  ///< Somigliana constant k

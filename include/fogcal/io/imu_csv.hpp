@@ -3,65 +3,31 @@
 /// in the units the sensor gives, so that the same log can be re-navigated with any gyro
 /// coefficient set. Layout:
 ///
-///   # fogcal-imu version=1 kind=rate gyro_unit=output accel_unit=mps2 dt_s=0.01 lat_deg=45.7 ...
+///   # fogcal-imu version=1 kind=rate gyro_unit=counts accel_unit=m/s^2 dt_s=0.01 lat_deg=45.7 ...
 ///   t_s,gx,gy,gz,ax,ay,az
 ///   0.01,9731.25,...
 ///
 /// The first line is mandatory and carries key=value pairs:
 ///   kind        rate (each row is the mean over its sample interval) | increment (the integral)
-///   gyro_unit   output (raw FOG output: rate = N, increment = N*T counts; needs coefficients)
-///               | dph | rad_s (rate) | rad (increment)
-///   accel_unit  mps2 (rate) | mps (increment)
+///   gyro_unit   counts (raw FOG output: rate = N, increment = N*T; needs coefficients)
+///               | deg/h | deg/s | rad/s (rate) | rad (increment)
+///   accel_unit  m/s^2 | g (rate) | m/s (increment)
 ///   dt_s        nominal sample interval, s (> 0)
 ///   optional    lat_deg lon_deg h_m (initial position), roll_deg pitch_deg yaw_deg (initial
 ///               attitude, PSINS Euler convention), ve_mps vn_mps vu_mps (initial velocity)
-/// Further '#' lines are comments. `t_s` is the end of each sample interval; it must increase by
-/// dt_s (+-50 %): a gap, a repeated or decreasing stamp, a short row, a non-finite field is an
-/// InputError naming file:line.
+/// The names of fogcal 0.1 (output, dph, rad_s, mps2, mps) are still read. Further '#' lines are
+/// comments. `t_s` is the end of each sample interval; it must increase by dt_s (+-50 %): a gap,
+/// a repeated or decreasing stamp, a short row, a non-finite field is an InputError naming
+/// file:line. Read as a stream (io/imu_reader.hpp); `read_imu_csv` reads it whole.
 #pragma once
 
 #include <filesystem>
-#include <optional>
-#include <string>
-#include <string_view>
-#include <vector>
-
-#include <Eigen/Core>
 
 #include "fogcal/io/imu_log.hpp"
-#include "fogcal/model/static_positions.hpp"
 
 namespace fogcal {
 
-enum class ImuKind { rate, increment };
-enum class GyroUnit { output, dph, rad_s, rad };
-enum class AccelUnit { mps2, mps };
-
-std::string_view to_string(ImuKind k);
-std::string_view to_string(GyroUnit u);
-std::string_view to_string(AccelUnit u);
-
-/// A raw IMU log as stored in the IMU CSV.
-struct RawImuLog {
-  ImuKind kind = ImuKind::rate;
-  GyroUnit gyro_unit = GyroUnit::output;
-  AccelUnit accel_unit = AccelUnit::mps2;
-  double dt_s = 0.0;
-  std::vector<double> t_s;  ///< end of each sample interval, s
-  Eigen::Matrix3Xd gyro;    ///< column k = sample k, in gyro_unit
-  Eigen::Matrix3Xd accel;   ///< column k = sample k, in accel_unit
-  std::string source;
-  std::optional<Geodetic> pos0;             ///< initial position
-  std::optional<Attitude> att0;             ///< attitude at the start of the log
-  std::optional<Eigen::Vector3d> vel0_enu;  ///< m/s
-
-  std::size_t size() const { return t_s.size(); }
-  /// Throws InputError (naming `source`) for an invalid kind/unit pair, dt_s <= 0 or
-  /// mismatched column counts.
-  void validate() const;
-};
-
-/// Reads an IMU CSV (see the file comment).
+/// Reads a whole IMU CSV.
 RawImuLog read_imu_csv(const std::filesystem::path& path);
 /// True when the file starts with the `# fogcal-imu` line.
 bool is_imu_csv(const std::filesystem::path& path);

@@ -8,7 +8,7 @@
 /// comment lines. Converted at the edge to fogcal's Right-Forward-Up body frame:
 /// (R, F, U) = (y_FRD, x_FRD, -z_FRD). The sample interval is the first time step; steps must
 /// stay within +-50 % of it (InputError naming file:line for gaps, non-increasing time, short
-/// rows, non-finite values).
+/// rows, non-finite values). Read as a stream (io/imu_reader.hpp).
 #pragma once
 
 #include <filesystem>
@@ -20,8 +20,7 @@ namespace fogcal {
 
 /// Reads FRD increments into an RFU ImuLog.
 ImuLog read_increments_text(const std::filesystem::path& path);
-/// The FRD text of an RFU ImuLog (17 significant digits).
-std::string increments_text(const ImuLog& log);
+/// Writes the FRD text of an RFU ImuLog (17 significant digits), atomically.
 void write_increments_text(const std::filesystem::path& path, const ImuLog& log, bool force);
 
 }  // namespace fogcal

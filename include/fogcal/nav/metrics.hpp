@@ -26,6 +26,21 @@ struct PositionErrors {
   double final_east_m = 0.0;
 };
 
+/// Builds a PositionErrors series point by point (the navigation adds each output point as it
+/// is computed; position_errors below add a whole trajectory).
+class PositionErrorSeries {
+ public:
+  /// Appends the error of `p` against `reference` at time t.
+  void add(double t, const Geodetic& reference, const Geodetic& p);
+  bool empty() const { return e_.t_s.empty(); }
+  /// The series with its final, maximum and RMS values.
+  PositionErrors finish();
+
+ private:
+  PositionErrors e_;
+  double ss_ = 0.0;
+};
+
 /// Paper eq. 15 in m between two positions.
 double positioning_error_m(const Geodetic& reference, const Geodetic& p);
 

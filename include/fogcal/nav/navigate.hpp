@@ -1,13 +1,13 @@
 /// @file
-/// The navigation pipeline: raw IMU log -> gyro compensation with a coefficient set
+/// The navigation pipeline: raw IMU samples -> gyro compensation with a coefficient set
 /// (fog_model.hpp, w_hat = E^-1 (K^-1 N - w0)) -> alignment -> mechanisation -> errors.
 /// This is how fogcal judges a coefficient set (paper §5, Tables 5 and 6): re-navigate the same
-/// stored log with each set. The log is only read, so one in-memory log can be navigated with
-/// several sets at once (`navigate_each`, in parallel).
+/// stored log with each set. The log is read once, as a stream (io/imu_reader.hpp), and every
+/// set navigates it chunk by chunk (in parallel over the sets): memory does not grow with the
+/// log beyond the alignment window and the outputs kept.
 ///
 /// Gyro compensation per sample k with interval T_k:
-///   N_k = the output rate (gyro_unit output: the stored rate, or counts / T_k); for logs in
-///         physical units the rate in deg/h (an identity coefficient set K = 1 leaves it as is);
+///   N_k = the rate in the FOG model's input units (io/imu_log.hpp gyro_model_rate);
 ///   w_k = E^-1 (K^-1 N_k - w0) in deg/h with the coefficients, else N_k;
 ///   dtheta_k = w_k T_k (rad).
 /// Accelerometers are used as stored (m/s^2 * T_k or m/s).
@@ -17,17 +17,18 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
-#include <nlohmann/json_fwd.hpp>
 
-#include "fogcal/io/imu_csv.hpp"
 #include "fogcal/io/imu_log.hpp"
+#include "fogcal/io/imu_reader.hpp"
 #include "fogcal/io/trajectory_log.hpp"
 #include "fogcal/model/coefficients.hpp"
+#include "fogcal/model/fog_model.hpp"
 #include "fogcal/nav/alignment.hpp"
 #include "fogcal/nav/mechanisation.hpp"
 #include "fogcal/nav/metrics.hpp"
@@ -45,13 +46,16 @@ struct NavigateOptions {
   std::optional<Attitude> reference_attitude;
   double output_interval_s = 1.0;  ///< trajectory/error sampling
   double max_duration_s = 0.0;     ///< navigate at most this long after alignment (0 = all)
+  /// Keep the trajectory in the result (every output_interval_s). Off: only the errors are kept
+  /// and the points go to the sink, so memory stays flat whatever the log length.
+  bool keep_trajectory = true;
 
   void validate() const;  ///< OptionError naming the field
 };
 
 struct NavigateResult {
   AlignmentResult alignment;
-  TrajectoryLog trajectory;  ///< from the end of alignment, every output_interval_s
+  TrajectoryLog trajectory;  ///< from the end of alignment, every output_interval_s (if kept)
   PositionErrors errors;
   std::string error_reference;  ///< "start position" or the reference's source
   Geodetic initial_position;
@@ -62,23 +66,46 @@ struct NavigateResult {
   std::string summary() const;  ///< one line
 };
 
-/// The summary keys: alignment {roll_deg, pitch_deg, yaw_deg, lat_est_deg, method}, duration_s,
-/// samples, final/max/rms_position_error_m, final_north_error_m, final_east_error_m,
-/// final_position_error_nmi, error_reference, wall_s.
-nlohmann::json summary_json(const NavigateResult& r);
+/// Receives the trajectory points of set `set` as they are computed (output_interval_s apart).
+using TrajectorySink = std::function<void(std::size_t set, const TrajectoryPoint& point)>;
+/// Progress: the fraction of the log read (0..1).
+using NavigateProgress = std::function<void(double fraction)>;
+
+/// Per-sample compensation of raw samples into SI increments with one coefficient set (nullptr:
+/// identity). OptionError when raw counts come without coefficients.
+class Compensator {
+ public:
+  Compensator(const ImuHeader& header, const Coefficients* gyro);
+  void apply(const Eigen::Vector3d& gyro, const Eigen::Vector3d& accel, double interval_s,
+             Eigen::Vector3d& dtheta_rad, Eigen::Vector3d& dv_mps) const;
+
+ private:
+  const ImuHeader& header_;
+  CompensationMap<double> map_{};
+  bool have_map_ = false;
+};
 
 /// SI increments of samples [begin, end) after gyro compensation (see the file comment).
-/// OptionError when a raw-output log comes without coefficients.
 ImuLog compensate_log(const RawImuLog& log, const Coefficients* gyro, std::size_t begin = 0,
                       std::size_t end = static_cast<std::size_t>(-1));
 
-/// Navigates a raw log with a gyro coefficient set (nullptr: identity; required for raw outputs).
+/// Navigates the stream once with every set (nullptr entries: identity), in parallel over the
+/// sets; results in the order of `sets`.
+std::vector<NavigateResult> navigate_stream(ImuReader& reader,
+                                            const std::vector<const Coefficients*>& sets,
+                                            const NavigateOptions& options,
+                                            const TrajectoryLog* reference = nullptr,
+                                            const TrajectorySink& sink = {},
+                                            const NavigateProgress& progress = {});
+
+/// Navigates a raw log in memory with a gyro coefficient set (nullptr: identity; required for
+/// raw counts).
 NavigateResult navigate(const RawImuLog& log, const Coefficients* gyro,
                         const NavigateOptions& options, const TrajectoryLog* reference = nullptr);
 /// Navigates SI increments (PSINS logs, text increments, ideal simulations).
 NavigateResult navigate(const ImuLog& log, const NavigateOptions& options,
                         const TrajectoryLog* reference = nullptr);
-/// One run per coefficient set, in parallel; results in the order of `sets`.
+/// One run per coefficient set over one reading of the log; results in the order of `sets`.
 std::vector<NavigateResult> navigate_each(const RawImuLog& log,
                                           const std::vector<Coefficients>& sets,
                                           const NavigateOptions& options,

@@ -20,10 +20,7 @@ std::vector<Attitude> cube_attitudes_24();
 std::vector<Attitude> cube_attitudes_12();
 /// `count` attitudes uniformly distributed over SO(3), seeded.
 std::vector<Attitude> random_attitudes(int count, std::uint64_t seed);
-/// User-given attitudes: CSV with header `roll_deg,pitch_deg,yaw_deg`. InputError with
-/// file:line on malformed rows.
-std::vector<Attitude> read_attitudes_csv(const std::filesystem::path& path);
-/// "24" | "12" | "random:N" | a CSV file.
+/// "24" | "12" | "random:N" | an attitudes CSV file (io/attitudes_csv.hpp).
 std::vector<Attitude> attitudes_from_spec(std::string_view spec, std::uint64_t seed);
 
 }  // namespace fogcal
