@@ -61,6 +61,7 @@ function(fogcal_add_module name)
 endfunction()
 
 fogcal_add_module(core PUBLIC_DEPS Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE_DEPS fmt::fmt)
+fogcal_add_module(noise PUBLIC_DEPS fogcal_core PRIVATE_DEPS fmt::fmt)
 fogcal_add_module(model PUBLIC_DEPS fogcal_core nlohmann_json::nlohmann_json PRIVATE_DEPS fmt::fmt)
 fogcal_add_module(io PUBLIC_DEPS fogcal_model PRIVATE_DEPS fmt::fmt)
 fogcal_add_module(sim PUBLIC_DEPS fogcal_model fogcal_io PRIVATE_DEPS fmt::fmt)

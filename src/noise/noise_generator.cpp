@@ -1,0 +1,154 @@
+#include "fogcal/noise/noise_generator.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "fogcal/core/error.hpp"
+#include "fogcal/core/seed.hpp"
+
+namespace fogcal::noise {
+
+namespace {
+
+constexpr std::size_t kBlock = 2048;
+// Stream indices of derive_seed(seed, .).
+constexpr std::uint64_t kWhiteStream = 0, kWalkStream = 1, kRampStream = 2, kLegacyGmStream = 3,
+                        kFlickerStream0 = 16;
+
+}  // namespace
+
+NoiseGenerator::NoiseGenerator(const NoiseTerms& terms, double dt_s, std::uint64_t seed,
+                               const FlickerBand& band)
+    : dt_s_(dt_s),
+      white_(derive_seed(seed, kWhiteStream)),
+      walk_normal_(derive_seed(seed, kWalkStream)) {
+  terms.validate("noise");
+  require_positive("dt_s", dt_s);
+  band.validate("flicker");
+  double white_var = terms.white * terms.white / dt_s;
+  if (terms.random_walk > 0.0) {
+    walk_step_ = terms.random_walk * std::sqrt(dt_s);
+    // Brownian-bridge part of the interval mean: variance K^2 dt / 12, white.
+    white_var += terms.random_walk * terms.random_walk * dt_s / 12.0;
+  }
+  if (terms.ramp > 0.0) {
+    const bool negative = (splitmix64(derive_seed(seed, kRampStream)) >> 63) != 0;
+    ramp_slope_ = negative ? -terms.ramp : terms.ramp;
+  }
+  std::vector<std::pair<GaussMarkovComponent, std::uint64_t>> gm;
+  const auto flicker = flicker_components(terms.flicker, band);
+  for (std::size_t i = 0; i < flicker.size(); ++i) gm.push_back({flicker[i], kFlickerStream0 + i});
+  if (terms.gauss_markov.sigma > 0.0) {
+    gm.push_back({{terms.gauss_markov.sigma, terms.gauss_markov.tau_s}, kLegacyGmStream});
+  }
+  for (const auto& [c, stream] : gm) {
+    NormalSampler normal(derive_seed(seed, stream));
+    const double s = c.sigma;
+    const auto steps = static_cast<std::int64_t>(std::floor(c.tau_s / (kStepsPerTau * dt_s)));
+    if (steps <= 1) {
+      // Exact interval mean over one sample, x = dt/tau, phi = e^{-x}:
+      //   ybar = beta x_k + w2,  x_{k+1} = phi x_k + w1,
+      //   Var w1 = s^2 (1 - phi^2), Cov(w1, w2) = s^2 (1 - phi)^2 / x,
+      //   Var w2 = (2 s^2 / x^2) [x - 2 (1 - phi) + (1 - phi^2)/2].
+      const double x = dt_s / c.tau_s;
+      const double one_phi = -std::expm1(-x);
+      const double one_phi2 = -std::expm1(-2.0 * x);
+      const double var_w1 = s * s * one_phi2;
+      const double cov = s * s * one_phi * one_phi / x;
+      const double var_w2 = 2.0 * s * s / (x * x) * (x - 2.0 * one_phi + 0.5 * one_phi2);
+      FastGm f{0.0, 1.0 - one_phi, std::sqrt(var_w1), one_phi / x, cov / std::sqrt(var_w1), normal};
+      white_var += std::max(0.0, var_w2 - cov * cov / var_w1);
+      f.x = s * f.normal();  // stationary start
+      fast_.push_back(f);
+    } else {
+      const double h = static_cast<double>(steps) * dt_s;
+      const double phi = std::exp(-h / c.tau_s);
+      SlowGm g{0.0, 0.0, phi, s * std::sqrt(-std::expm1(-2.0 * h / c.tau_s)), steps, 0, normal};
+      g.prev = s * g.normal();
+      g.next = g.phi * g.prev + g.innovation * g.normal();
+      slow_.push_back(g);
+    }
+  }
+  white_std_ = std::sqrt(white_var);
+  buffer_.reserve(kBlock);
+}
+
+void NoiseGenerator::refill() {
+  buffer_.resize(kBlock);
+  generate_chunk(buffer_.data(), kBlock);
+  pos_ = 0;
+}
+
+void NoiseGenerator::fill(double* out, std::size_t n) {
+  // Samples already in the buffer come first, so next() and fill() share one sequence.
+  const std::size_t have = std::min(n, buffer_.size() - pos_);
+  std::copy_n(buffer_.data() + pos_, have, out);
+  pos_ += have;
+  out += have;
+  n -= have;
+  while (n > 0) {
+    const std::size_t len = std::min(n, kBlock);
+    generate_chunk(out, len);
+    out += len;
+    n -= len;
+  }
+}
+
+std::vector<double> NoiseGenerator::generate(std::size_t n) {
+  std::vector<double> out(n);
+  fill(out.data(), n);
+  return out;
+}
+
+void NoiseGenerator::generate_chunk(double* out, std::size_t len) {
+  if (white_std_ > 0.0) {
+    white_.fill(out, len, white_std_);
+  } else {
+    std::fill_n(out, len, 0.0);
+  }
+  if (walk_step_ > 0.0) {
+    // Interval mean W_k + step z/2 (+ the bridge, in the white term); W_{k+1} = W_k + step z.
+    const double half = 0.5 * walk_step_;
+    for (std::size_t j = 0; j < len; ++j) {
+      const double z = walk_normal_();
+      out[j] += walk_ + half * z;
+      walk_ += walk_step_ * z;
+    }
+  }
+  if (ramp_slope_ != 0.0) {
+    // Interval mean of R t: R at the interval's centre.
+    const double t0 = (static_cast<double>(index_) + 0.5) * dt_s_;
+    for (std::size_t j = 0; j < len; ++j) {
+      out[j] += ramp_slope_ * (t0 + static_cast<double>(j) * dt_s_);
+    }
+  }
+  for (FastGm& f : fast_) {
+    for (std::size_t j = 0; j < len; ++j) {
+      const double z = f.normal();
+      out[j] += f.beta * f.x + f.gamma * z;
+      f.x = f.phi * f.x + f.innovation * z;
+    }
+  }
+  for (SlowGm& g : slow_) {
+    std::size_t j = 0;
+    while (j < len) {
+      const auto count = static_cast<std::size_t>(
+          std::min<std::int64_t>(static_cast<std::int64_t>(len - j), g.steps - g.pos));
+      // Linear interpolation from prev (at the step's start) to next, at interval midpoints.
+      const double slope = (g.next - g.prev) / static_cast<double>(g.steps);
+      const double base = g.prev + slope * (static_cast<double>(g.pos) + 0.5);
+      double* o = out + j;
+      for (std::size_t q = 0; q < count; ++q) o[q] += base + slope * static_cast<double>(q);
+      j += count;
+      g.pos += static_cast<std::int64_t>(count);
+      if (g.pos == g.steps) {
+        g.pos = 0;
+        g.prev = g.next;
+        g.next = g.phi * g.next + g.innovation * g.normal();
+      }
+    }
+  }
+  index_ += len;
+}
+
+}  // namespace fogcal::noise
