@@ -63,7 +63,14 @@ NoiseGenerator::NoiseGenerator(const NoiseTerms& terms, double dt_s, std::uint64
     } else {
       const double h = static_cast<double>(steps) * dt_s;
       const double phi = std::exp(-h / c.tau_s);
-      SlowGm g{0.0, 0.0, phi, s * std::sqrt(-std::expm1(-2.0 * h / c.tau_s)), steps, 0, normal};
+      SlowGm g{0.0,
+               0.0,
+               phi,
+               s * std::sqrt(-std::expm1(-2.0 * h / c.tau_s)),
+               1.0 / static_cast<double>(steps),
+               steps,
+               0,
+               normal};
       g.prev = s * g.normal();
       g.next = g.phi * g.prev + g.innovation * g.normal();
       slow_.push_back(g);
@@ -106,41 +113,52 @@ void NoiseGenerator::generate_chunk(double* out, std::size_t len) {
   } else {
     std::fill_n(out, len, 0.0);
   }
+  // Each loop works on local copies of its state and sampler: stores to out cannot alias
+  // them, so they stay in registers.
   if (walk_step_ > 0.0) {
     // Interval mean W_k + step z/2 (+ the bridge, in the white term); W_{k+1} = W_k + step z.
-    const double half = 0.5 * walk_step_;
+    const double step = walk_step_, half = 0.5 * walk_step_;
+    double w = walk_;
+    NormalSampler normal = walk_normal_;
     for (std::size_t j = 0; j < len; ++j) {
-      const double z = walk_normal_();
-      out[j] += walk_ + half * z;
-      walk_ += walk_step_ * z;
+      const double z = normal();
+      out[j] += w + half * z;
+      w += step * z;
     }
+    walk_ = w;
+    walk_normal_ = normal;
   }
   if (ramp_slope_ != 0.0) {
     // Interval mean of R t: R at the interval's centre.
     const double t0 = (static_cast<double>(index_) + 0.5) * dt_s_;
     for (std::size_t j = 0; j < len; ++j) {
-      out[j] += ramp_slope_ * (t0 + static_cast<double>(j) * dt_s_);
+      out[j] += ramp_slope_ * (t0 + static_cast<double>(static_cast<std::int64_t>(j)) * dt_s_);
     }
   }
   for (FastGm& f : fast_) {
+    const double phi = f.phi, innovation = f.innovation, beta = f.beta, gamma = f.gamma;
+    double x = f.x;
+    NormalSampler normal = f.normal;
     for (std::size_t j = 0; j < len; ++j) {
-      const double z = f.normal();
-      out[j] += f.beta * f.x + f.gamma * z;
-      f.x = f.phi * f.x + f.innovation * z;
+      const double z = normal();
+      out[j] += beta * x + gamma * z;
+      x = phi * x + innovation * z;
     }
+    f.x = x;
+    f.normal = normal;
   }
   for (SlowGm& g : slow_) {
     std::size_t j = 0;
     while (j < len) {
-      const auto count = static_cast<std::size_t>(
+      const auto count = static_cast<int>(
           std::min<std::int64_t>(static_cast<std::int64_t>(len - j), g.steps - g.pos));
       // Linear interpolation from prev (at the step's start) to next, at interval midpoints.
-      const double slope = (g.next - g.prev) / static_cast<double>(g.steps);
+      const double slope = (g.next - g.prev) * g.inv_steps;
       const double base = g.prev + slope * (static_cast<double>(g.pos) + 0.5);
       double* o = out + j;
-      for (std::size_t q = 0; q < count; ++q) o[q] += base + slope * static_cast<double>(q);
-      j += count;
-      g.pos += static_cast<std::int64_t>(count);
+      for (int q = 0; q < count; ++q) o[q] += base + slope * static_cast<double>(q);
+      j += static_cast<std::size_t>(count);
+      g.pos += count;
       if (g.pos == g.steps) {
         g.pos = 0;
         g.prev = g.next;

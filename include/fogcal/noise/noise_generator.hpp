@@ -68,7 +68,7 @@ class NoiseGenerator {
     NormalSampler normal;
   };
   struct SlowGm {
-    double prev, next, phi, innovation;
+    double prev, next, phi, innovation, inv_steps;
     std::int64_t steps, pos;  // samples per step, position inside the current step
     NormalSampler normal;
   };
