@@ -129,10 +129,11 @@ void NoiseGenerator::generate_chunk(double* out, std::size_t len) {
     walk_normal_ = normal;
   }
   if (ramp_slope_ != 0.0) {
-    // Interval mean of R t: R at the interval's centre.
-    const double t0 = (static_cast<double>(index_) + 0.5) * dt_s_;
+    // Interval mean of R t: R at the interval's centre (from the absolute index, so that the
+    // value does not depend on the chunking).
     for (std::size_t j = 0; j < len; ++j) {
-      out[j] += ramp_slope_ * (t0 + static_cast<double>(static_cast<std::int64_t>(j)) * dt_s_);
+      const auto k = static_cast<std::int64_t>(index_ + j);
+      out[j] += ramp_slope_ * ((static_cast<double>(k) + 0.5) * dt_s_);
     }
   }
   for (FastGm& f : fast_) {
@@ -152,11 +153,15 @@ void NoiseGenerator::generate_chunk(double* out, std::size_t len) {
     while (j < len) {
       const auto count = static_cast<int>(
           std::min<std::int64_t>(static_cast<std::int64_t>(len - j), g.steps - g.pos));
-      // Linear interpolation from prev (at the step's start) to next, at interval midpoints.
+      // Linear interpolation from prev (at the step's start) to next, at interval midpoints,
+      // from the position inside the step (independent of the chunking).
       const double slope = (g.next - g.prev) * g.inv_steps;
-      const double base = g.prev + slope * (static_cast<double>(g.pos) + 0.5);
+      const double prev = g.prev;
+      const int pos = static_cast<int>(g.pos);
       double* o = out + j;
-      for (int q = 0; q < count; ++q) o[q] += base + slope * static_cast<double>(q);
+      for (int q = 0; q < count; ++q) {
+        o[q] += prev + slope * (static_cast<double>(pos + q) + 0.5);
+      }
       j += static_cast<std::size_t>(count);
       g.pos += count;
       if (g.pos == g.steps) {
