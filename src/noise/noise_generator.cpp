@@ -44,7 +44,9 @@ NoiseGenerator::NoiseGenerator(const NoiseTerms& terms, double dt_s, std::uint64
   for (const auto& [c, stream] : gm) {
     NormalSampler normal(derive_seed(seed, stream));
     const double s = c.sigma;
-    const auto steps = static_cast<std::int64_t>(std::floor(c.tau_s / (kStepsPerTau * dt_s)));
+    // Capped at 2^30 samples per step (positions stay in int for the vectorised loop).
+    const auto steps = static_cast<std::int64_t>(
+        std::min(std::floor(c.tau_s / (kStepsPerTau * dt_s)), 1073741824.0));
     if (steps <= 1) {
       // Exact interval mean over one sample, x = dt/tau, phi = e^{-x}:
       //   ybar = beta x_k + w2,  x_{k+1} = phi x_k + w1,
