@@ -286,7 +286,11 @@ void add_confidence(AllanCurve& c) {
     }
     const double den = cnt * sxx - sx * sx;
     const double slope = (cnt >= 2 && den > 0.0) ? (cnt * sxy - sx * sy) / den : -0.5;
-    const int alpha = noise_alpha_from_slope(slope);
+    // The model is a sum of power laws, convex in log-log: its noise exponent can only fall
+    // (2 -> 0 -> -1 -> -2) as tau grows. A running minimum keeps a noisy dip of the last,
+    // few-cluster points from being read as white PM (whose EDF is large there).
+    int alpha = noise_alpha_from_slope(slope);
+    if (i > 0) alpha = std::min(alpha, c.alpha[i - 1]);
     const double m = static_cast<double>(c.m[i]);
     double edf = c.kind == AllanKind::total ? edf_total_variance(N, m, alpha)
                                             : edf_overlapping_allan(N, m, alpha);

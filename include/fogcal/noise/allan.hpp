@@ -37,7 +37,9 @@
 ///
 /// Confidence intervals: EDF and chi-square interval of allan_confidence.hpp, at each tau with
 /// the noise type from the local log-log slope of the computed curve (least-squares slope of
-/// log adev over the points within +-0.5 decade). Modified deviation uses the overlapping
+/// log adev over the points within +-0.5 decade), then made non-increasing in tau (running
+/// minimum: the model is convex in log-log, so a falling tail of few clusters is noise, not
+/// white PM with its large EDF). Modified deviation uses the overlapping
 /// Table 5 EDF (an approximation; Greenhall's EDF algorithm is not implemented).
 #pragma once
 
