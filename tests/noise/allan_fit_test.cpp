@@ -147,7 +147,7 @@ TEST(AllanFit, QuantisationIsRecovered) {
 
 // Coverage of the truth by value +- 2 sd over `logs` seeded logs, per term present.
 struct Coverage {
-  int covered[kNumNoiseTerms] = {}, present[kNumNoiseTerms] = {};
+  int covered[kNumNoiseTerms] = {}, present[kNumNoiseTerms] = {}, included[kNumNoiseTerms] = {};
   double sum[kNumNoiseTerms] = {}, sum2[kNumNoiseTerms] = {}, sd[kNumNoiseTerms] = {};
 };
 Coverage coverage(const Scenario& s, int logs, int replicates) {
@@ -160,6 +160,7 @@ Coverage coverage(const Scenario& s, int logs, int replicates) {
       if (!(truth > 0.0)) continue;
       const FittedTerm& t = r.term[static_cast<std::size_t>(k)];
       ++c.present[k];
+      c.included[k] += t.included;
       c.covered[k] += std::abs(t.value - truth) <= 2.0 * t.std;
       c.sum[k] += t.value;
       c.sum2[k] += t.value * t.value;
@@ -199,6 +200,13 @@ TEST(AllanFit, DISABLED_CoverageOver100Logs) {
     const Coverage c = coverage(s, logs, 40);
     for (int k = 0; k < kNumNoiseTerms; ++k) {
       if (c.present[k] == 0) continue;
+      if (std::string(s.name) == "gyro mix" && k == 4) {
+        // The mix's ramp is below what 3 days can see: it must be dropped, not "covered".
+        std::printf("%-14s %-20s included in %d/%d logs (too small to be seen)\n", s.name,
+                    "rate ramp R", c.included[k], logs);
+        EXPECT_LE(c.included[k], 10);
+        continue;
+      }
       const double mean = c.sum[k] / logs;
       const double emp = std::sqrt(std::max(0.0, c.sum2[k] / logs - mean * mean));
       std::printf(
