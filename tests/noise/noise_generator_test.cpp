@@ -1,5 +1,6 @@
 #include "fogcal/noise/noise_generator.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <string>
@@ -81,7 +82,9 @@ TEST(NoiseGenerator, FlickerAllanDeviationIsFlat) {
     const AllanCurve a = allan_deviation(y, c.dt);
     int checked = 0;
     for (std::size_t i = 0; i < a.size(); ++i) {
-      if (a.tau_s[i] < c.lo || a.tau_s[i] > c.hi) continue;
+      // At least 20 cluster lengths in the log (the sanitized runs are shorter).
+      const double hi = std::min(c.hi, static_cast<double>(c.n) * c.dt / 20.0);
+      if (a.tau_s[i] < c.lo || a.tau_s[i] > hi) continue;
       EXPECT_NEAR(a.adev[i] / 0.6643, 1.0, 0.20) << "dt " << c.dt << " tau " << a.tau_s[i];
       ++checked;
     }

@@ -30,7 +30,8 @@
 /// The same replicates give the bias correction value = 2 value - mean(replicates) (on by
 /// default), which removes e.g. the -0.4 % bias of B that the Gauss-Markov approximation of
 /// flicker (flicker.hpp) leaves when the data came from the generator.
-/// Tested: the +-2 sd intervals cover the true N, B, K, R in >= 90 % of seeded logs.
+/// Tested (allan_fit_test.cpp, 100 seeded logs per case): the +-2 sd intervals cover the true
+/// N, B, K, R in 93-97 % of logs; the reported sd is within ~15 % of the empirical spread.
 ///
 /// Classic read-offs (IEEE 952 C.1, from the curve, no fit): N = sigma(tau) sqrt(tau) at the
 /// tau whose local slope is nearest -1/2 (the "tau = 1 h" value in deg/sqrt(h) when u = deg/h);

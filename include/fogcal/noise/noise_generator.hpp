@@ -25,7 +25,8 @@
 /// Each term draws from its own NormalSampler stream (seeded by derive_seed(seed, term)), so
 /// next() and fill() in any chunking give identical samples: deterministic for a seed. Cost:
 /// about one normal deviate per sample per white/random-walk/fast-GM term and one add per slow
-/// component (~10 ns per sample with the default flicker band at 100 Hz).
+/// component (~20 ns per sample for white + flicker with the default band at 100 Hz, i.e.
+/// ~0.5 s for a 24 h, 3-axis log; bench/noise_bench.cpp).
 #pragma once
 
 #include <cstddef>
