@@ -21,8 +21,9 @@ bool kind_unit_ok(ImuKind k, GyroUnit g, AccelUnit a) {
 GyroUnit parse_gyro_rate_unit(std::string_view text, std::string_view field) {
   const GyroUnit u = parse_enum(kGyroUnitNames, text, field);
   if (u == GyroUnit::rad) {
-    throw_option_error(field, "'rad' is an increment unit; static data are rates: counts | deg/h "
-                              "| deg/s | rad/s");
+    throw_option_error(field,
+                       "'rad' is an increment unit; static data are rates: counts | deg/h "
+                       "| deg/s | rad/s");
   }
   return u;
 }

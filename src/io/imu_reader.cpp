@@ -41,9 +41,10 @@ std::string TimeStepCheck::check(double t) {
     } else if (dt_s_ <= 0.0) {
       dt_s_ = step;  // learnt from the first step
     } else if (step > 1.5 * dt_s_ || step < 0.5 * dt_s_) {
-      what = fmt::format("time step {:.6g} s from {} is not the sample interval {} s (a gap, a "
-                         "rate change or a wrong dt_s)",
-                         step, prev_, dt_s_);
+      what = fmt::format(
+          "time step {:.6g} s from {} is not the sample interval {} s (a gap, a "
+          "rate change or a wrong dt_s)",
+          step, prev_, dt_s_);
     }
   }
   prev_ = t;
@@ -60,8 +61,7 @@ class MemoryReader : public ImuReader {
     header_ = log;
   }
   double fraction_read() const override {
-    return log_.size() > 0 ? static_cast<double>(samples_) / static_cast<double>(log_.size())
-                           : 1.0;
+    return log_.size() > 0 ? static_cast<double>(samples_) / static_cast<double>(log_.size()) : 1.0;
   }
   bool read(ImuChunk& chunk, std::size_t max_samples) override {
     chunk.reset(max_samples);

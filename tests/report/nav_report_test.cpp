@@ -12,7 +12,8 @@ TEST(NavReport, SummaryHasEveryKey) {
   TrajectorySpec spec = trajectory_preset("static24h");
   spec.segments[0].duration_s = 120.0;
   spec.rate_hz = 20.0;
-  const ImuSimResult sim = simulate_imu(spec, ImuSimOptions::noise_free(Coefficients::paper_preset()));
+  const ImuSimResult sim =
+      simulate_imu(spec, ImuSimOptions::noise_free(Coefficients::paper_preset()));
   nav::NavigateOptions o;
   o.alignment.align_s = 60.0;
   const Coefficients c = Coefficients::paper_preset();

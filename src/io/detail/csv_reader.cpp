@@ -61,9 +61,9 @@ bool CsvReader::next() {
     if (skip(line)) continue;
     split(line, ',', fields_);
     if (fields_.size() != header_.size()) {
-      scanner_.fail(fmt::format("expected {} fields, found {}{}", header_.size(), fields_.size(),
-                                scanner_.unterminated() ? " (truncated last line)"
-                                                        : " (truncated or malformed line)"));
+      scanner_.fail(fmt::format(
+          "expected {} fields, found {}{}", header_.size(), fields_.size(),
+          scanner_.unterminated() ? " (truncated last line)" : " (truncated or malformed line)"));
     }
     ++rows_;
     return true;
@@ -72,7 +72,8 @@ bool CsvReader::next() {
 }
 
 double CsvReader::number(int c) const {
-  return scanner_.number(field(c), fmt::format("column '{}'", header_[static_cast<std::size_t>(c)]));
+  return scanner_.number(field(c),
+                         fmt::format("column '{}'", header_[static_cast<std::size_t>(c)]));
 }
 
 }  // namespace fogcal::io::detail

@@ -94,8 +94,8 @@ bool LineScanner::refill() {
 bool LineScanner::next(std::string_view& line) {
   std::size_t scanned = begin_;  // no '\n' before here
   while (true) {
-    const void* nl = end_ > scanned ? std::memchr(buf_.data() + scanned, '\n', end_ - scanned)
-                                    : nullptr;
+    const void* nl =
+        end_ > scanned ? std::memchr(buf_.data() + scanned, '\n', end_ - scanned) : nullptr;
     if (nl != nullptr) {
       const std::size_t at = static_cast<std::size_t>(static_cast<const char*>(nl) - buf_.data());
       std::size_t stop = at;
