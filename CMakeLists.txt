@@ -110,7 +110,7 @@ fogcal_add_module(geo PUBLIC_DEPS fogcal_core)
 fogcal_add_module(noise PUBLIC_DEPS fogcal_geo PRIVATE_DEPS fmt::fmt)
 fogcal_add_module(model PUBLIC_DEPS fogcal_geo nlohmann_json::nlohmann_json PRIVATE_DEPS fmt::fmt)
 fogcal_add_module(io PUBLIC_DEPS fogcal_model PRIVATE_DEPS fmt::fmt)
-fogcal_add_module(sim PUBLIC_DEPS fogcal_model fogcal_io PRIVATE_DEPS fmt::fmt)
+fogcal_add_module(sim PUBLIC_DEPS fogcal_model fogcal_io fogcal_noise PRIVATE_DEPS fmt::fmt)
 fogcal_add_module(optim PUBLIC_DEPS fogcal_core PRIVATE_DEPS Pagmo::pagmo Ceres::ceres fmt::fmt TBB::tbb)
 fogcal_add_module(nav PUBLIC_DEPS fogcal_model fogcal_io PRIVATE_DEPS fmt::fmt TBB::tbb)
 fogcal_add_module(calib PUBLIC_DEPS fogcal_model fogcal_io fogcal_sim fogcal_optim

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "cli_options.hpp"
 #include "commands.hpp"
 #include "fogcal/core/output_file.hpp"
 #include "fogcal/io/static_data.hpp"
@@ -22,11 +23,13 @@ struct InspectArgs {
   std::string coefficients;
   std::string json;
   bool force = false;
+  StaticDataOptions data;
 };
 
 void run(const InspectArgs& a) {
   if (!a.json.empty()) check_output_path(a.json, a.force);
-  const StaticPositions p = load_static_data(a.file);
+  const StaticData data = load_static_data(a.file, a.data);
+  const StaticPositions& p = data.positions;
   const bool have_c = !a.coefficients.empty();
   const Coefficients c = have_c ? read_coefficients(a.coefficients) : Coefficients::ideal(1.0);
   nlohmann::ordered_json j;
@@ -90,6 +93,7 @@ void register_inspect(CLI::App& app) {
       ->check(CLI::ExistingFile);
   sub->add_option("--coefficients", args->coefficients, "Coefficients JSON to compensate with")
       ->check(CLI::ExistingFile);
+  add_static_data_options(*sub, args->data);
   sub->add_option("--json", args->json, "Write the summary as JSON");
   sub->add_flag("--force", args->force, "Overwrite an existing output");
   sub->callback([args] { run(*args); });

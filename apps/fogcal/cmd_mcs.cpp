@@ -1,14 +1,14 @@
-// fogcal mcs: the paper's simulated Monte Carlo study (Table 3, Figs. 1-4) with the Cramer-Rao
-// bound beside every estimator (calib/mcs_study.hpp).
+// fogcal mcs: the simulated Monte Carlo study (Table 3, Figs. 1-4) with the Cramer-Rao bound
+// beside every estimator (calib/mcs_study.hpp).
 #include <cstdio>
 #include <filesystem>
 #include <memory>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include <fmt/format.h>
 
+#include "cli_options.hpp"
 #include "commands.hpp"
 #include "fogcal/calib/mcs_study.hpp"
 #include "fogcal/core/error.hpp"
@@ -22,47 +22,29 @@ namespace fogcal::cli {
 namespace {
 
 struct McsArgs {
-  std::string scenario;
-  std::string methods = "nafsa,oafsa,safsa,lm";
-  int runs = 100;
-  std::uint64_t seed = 1;
-  int threads = 0;
-  std::string indicator;
-  std::string phases;
-  int max_cycles = 0;
-  bool no_traces = false;
-  std::string traces;
-  std::string json;
-  std::string table;
-  std::string plots;
-  bool force = false;
+  std::string scenario, prior, json, table, plots;
+  bool no_traces = false, force = false;
+  NoiseFlags noise;
+  calib::McsStudyOptions o;
 };
 
-std::vector<std::string> split_list(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    if (!item.empty()) out.push_back(item);
+void run(McsArgs& a, const CLI::App& sub) {
+  calib::McsStudyOptions o = a.o;
+  if (!a.scenario.empty()) {
+    // The file first, then the flags given explicitly on the command line.
+    o = calib::read_mcs_scenario(a.scenario, a.o);
+    if (sub.count("--methods")) o.methods = a.o.methods;
+    if (sub.count("--runs")) o.runs = a.o.runs;
+    if (sub.count("--seed")) o.seed = a.o.seed;
+    if (sub.count("--truth")) o.truth_mode = a.o.truth_mode;
   }
-  return out;
-}
-
-void run(const McsArgs& a, const CLI::App& sub) {
-  calib::McsStudyOptions o;
-  if (!a.scenario.empty()) o = calib::read_mcs_scenario(a.scenario);
-  // Command-line flags given explicitly override the scenario file.
-  if (sub.count("--methods") || a.scenario.empty()) o.methods = split_list(a.methods);
-  if (sub.count("--runs") || a.scenario.empty()) o.runs = a.runs;
-  if (sub.count("--seed") || a.scenario.empty()) o.seed = a.seed;
-  o.threads = a.threads;
-  if (!a.indicator.empty()) o.three_phase.indicator = parse_indicator(a.indicator, "--indicator");
-  if (!a.phases.empty()) o.three_phase.mode = calib::parse_phase_mode(a.phases, "--phases");
-  if (a.max_cycles > 0) o.three_phase.max_cycles = a.max_cycles;
-  if (!a.traces.empty()) o.trace_methods = split_list(a.traces);
+  if (!a.prior.empty()) o.estimators.three_phase.prior = calib::read_prior(a.prior);
+  if (a.scenario.empty() || !a.noise.file.empty() || sub.count("--arw") ||
+      sub.count("--bias-instability")) {
+    o.scenario.noise = a.noise.options(sub);
+  }
   if (a.no_traces) o.trace_methods.clear();
   o.validate();
-
   // Every output path is checked before the computation.
   for (const std::string& p : {a.json, a.table}) {
     if (!p.empty()) check_output_path(p, a.force);
@@ -74,21 +56,16 @@ void run(const McsArgs& a, const CLI::App& sub) {
       check_output_path(p, a.force);
     }
   }
-
   std::unique_ptr<report::ProgressBar> bar;
-  std::string current;
   const calib::McsStudyResult r =
       calib::run_mcs_study(o, [&](const std::string& method, int done, int total) {
-        if (method != current) {
+        if (!bar || bar->label() != method) {
           if (bar) std::fputs(bar->finish().c_str(), stderr);
           bar = std::make_unique<report::ProgressBar>(method);
-          current = method;
         }
-        const std::string s = bar->update(done, total);
-        if (!s.empty()) std::fputs(s.c_str(), stderr);
+        std::fputs(bar->update(done, total).c_str(), stderr);
       });
   if (bar) std::fputs(bar->finish().c_str(), stderr);
-
   const std::string table = report::table3_markdown(r);
   fmt::print("{}", table);
   if (!a.json.empty()) write_text_file(a.json, report::mcs_study_json(r).dump(2) + "\n", a.force);
@@ -99,35 +76,43 @@ void run(const McsArgs& a, const CLI::App& sub) {
 }  // namespace
 
 void register_mcs(CLI::App& app) {
-  auto args = std::make_shared<McsArgs>();
+  auto a = std::make_shared<McsArgs>();
+  calib::ThreePhaseOptions& tp = a->o.estimators.three_phase;
   auto* sub = app.add_subcommand(
       "mcs",
-      "The paper's simulated Monte Carlo study: Table 3 per method with the Cramer-Rao bound, "
-      "Figs. 1-4");
-  sub->add_option(
-         "--scenario", args->scenario,
-         "Scenario JSON (truth, preset, lat_deg, dwell_s, attitudes, noise, ...); default: "
-         "paper Table 4 sensor, 24 positions, 45.7 deg N, 300 s, truth = paper preset")
+      "Simulated Monte Carlo study: Table 3 per method with RMSE, the fraction held by the "
+      "search box and the Cramer-Rao bound, Figs. 1-4");
+  sub->add_option("--scenario", a->scenario,
+                  "Scenario JSON (truth, preset, prior, box, lat_deg, dwell_s, attitudes, noise, "
+                  "nafsa, ...); default: the paper's Table 4 sensor, 24 positions, 45.7 deg N, "
+                  "300 s, truth drawn from the prior")
       ->check(CLI::ExistingFile);
-  sub->add_option("--methods", args->methods,
-                  "Comma-separated: nafsa, oafsa, safsa, lm, turntable, pso, de, cmaes, ...")
+  sub->add_option("--methods", a->o.methods, calib::estimator_choices())
+      ->delimiter(',')
+      ->check(CLI::IsMember(calib::estimator_names()));
+  add_enum(*sub, "--truth", a->o.truth_mode, calib::kTruthModeNames,
+           "Where the truth comes from: drawn from the prior around the preset, or = preset (the "
+           "paper's set-up, the truth at the centre of every box)");
+  add_enum(*sub, "--box", tp.box, calib::kBoxKindNames, "Swarms' search box");
+  sub->add_option("--prior", a->prior, "Prior JSON (see `recalibrate --help`)")
+      ->check(CLI::ExistingFile);
+  sub->add_option("--runs", a->o.runs, "Monte Carlo runs")->capture_default_str();
+  sub->add_option("--seed", a->o.seed, "Master seed")->capture_default_str();
+  sub->add_option("--threads", a->o.threads, "Worker threads (0 = all cores)")
       ->capture_default_str();
-  sub->add_option("--runs", args->runs, "Monte Carlo runs")->capture_default_str();
-  sub->add_option("--seed", args->seed, "Master seed")->capture_default_str();
-  sub->add_option("--threads", args->threads, "Worker threads (0 = all cores)")
-      ->capture_default_str();
-  sub->add_option("--indicator", args->indicator, "sigma (default, paper) | rms");
-  sub->add_option("--phases", args->phases, "paper (default) | joint");
-  sub->add_option("--max-cycles", args->max_cycles, "Three-phase cycle cap (default 3)");
-  sub->add_option(
-      "--traces", args->traces,
-      "Fig. 4: methods whose phase-1 convergence is traced (default safsa,oafsa,nafsa)");
-  sub->add_flag("--no-traces", args->no_traces, "Skip the Fig. 4 convergence traces");
-  sub->add_option("--json", args->json, "Write the study JSON here");
-  sub->add_option("--table", args->table, "Write the Table 3 markdown here");
-  sub->add_option("--plots", args->plots, "Write Figs. 1-4 (PNG + CSV + .gp) into this folder");
-  sub->add_flag("--force", args->force, "Overwrite existing output files");
-  sub->callback([args, sub] { run(*args, *sub); });
+  add_enum(*sub, "--indicator", tp.indicator, kIndicatorNames, "Swarms' indicator");
+  add_enum(*sub, "--phases", tp.mode, calib::kPhaseModeNames, "Swarms: paper phases or joint");
+  sub->add_option("--max-cycles", tp.max_cycles, "Three-phase cycle cap")->capture_default_str();
+  a->noise.add(*sub, "of the simulated triad (and of the bound)");
+  sub->add_option("--traces", a->o.trace_methods,
+                  "Fig. 4: methods whose phase-1 convergence is traced")
+      ->delimiter(',');
+  sub->add_flag("--no-traces", a->no_traces, "Skip the Fig. 4 convergence traces");
+  sub->add_option("--json", a->json, "Write the study JSON here");
+  sub->add_option("--table", a->table, "Write the Table 3 markdown here");
+  sub->add_option("--plots", a->plots, "Write Figs. 1-4 (PNG + CSV + .gp) into this folder");
+  sub->add_flag("--force", a->force, "Overwrite existing output files");
+  sub->callback([a, sub] { run(*a, *sub); });
 }
 
 }  // namespace fogcal::cli

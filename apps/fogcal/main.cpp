@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "cli_options.hpp"
 #include "commands.hpp"
 #include "fogcal/core/error.hpp"
 
@@ -35,11 +36,11 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     // Bad options: one `error:` line naming the option, then a pointer to --help.
     fmt::print(stderr, "error: {}\nrun with --help for the options\n", e.what());
-    return e.get_exit_code() != 0 ? e.get_exit_code() : 2;
+    return 2;
   } catch (const std::exception& e) {
     std::fflush(stdout);
     fmt::print(stderr, "error: {}\n", e.what());
     return 1;
   }
-  return 0;
+  return fogcal::cli::exit_code();
 }

@@ -2,6 +2,10 @@
 
 #include <cmath>
 
+#include <Eigen/SVD>
+
+#include "fogcal/core/error.hpp"
+
 namespace fogcal::calib {
 
 ObservableVector observable_part(const Coefficients& c) {
@@ -50,6 +54,34 @@ Eigen::Matrix<double, kNumCoefficients, kNumGauge> antisymmetric_directions() {
     d(ij[1], pair) = -h;
   }
   return d;
+}
+
+GaugeCovariance gauge_covariance(const Eigen::MatrixXd& j, std::string_view what) {
+  const Eigen::VectorXd scale = j.colwise().norm().transpose();
+  if (j.cols() != kNumObservable || !(scale.minCoeff() > 0.0)) {
+    throw_input_error(what, 0, "a combination has no influence on the residuals");
+  }
+  const Eigen::MatrixXd js = j * scale.cwiseInverse().asDiagonal();
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(js, Eigen::ComputeThinV);
+  const Eigen::VectorXd sv = svd.singularValues();
+  if (sv.size() < kNumObservable || sv[kNumObservable - 1] < 1e-9 * sv[0]) {
+    throw_input_error(what, 0,
+                      "the Fisher information of the 9 observable combinations is singular "
+                      "(degenerate attitude set)");
+  }
+  const Eigen::MatrixXd V = svd.matrixV();
+  const Eigen::MatrixXd cov_s =
+      V * sv.array().square().inverse().matrix().asDiagonal() * V.transpose();
+  GaugeCovariance g;
+  g.covariance = scale.cwiseInverse().asDiagonal() * cov_s * scale.cwiseInverse().asDiagonal();
+  g.std_observable = g.covariance.diagonal().cwiseSqrt();
+  for (int i = 0; i < 6; ++i) g.std_coefficients[static_cast<std::size_t>(i)] = g.std_observable[i];
+  for (int pair = 0; pair < 3; ++pair) {
+    const auto& ij = kMisalignmentPairs[static_cast<std::size_t>(pair)];
+    g.std_coefficients[static_cast<std::size_t>(ij[0])] = 0.5 * g.std_observable[6 + pair];
+    g.std_coefficients[static_cast<std::size_t>(ij[1])] = 0.5 * g.std_observable[6 + pair];
+  }
+  return g;
 }
 
 }  // namespace fogcal::calib

@@ -4,9 +4,9 @@
 
 #include <ceres/ceres.h>
 #include <fmt/format.h>
-#include <Eigen/SVD>
 
 #include "fogcal/calib/observability.hpp"
+#include "fogcal/calib/residual_noise.hpp"
 #include "fogcal/core/error.hpp"
 #include "fogcal/model/indicator.hpp"
 
@@ -14,10 +14,12 @@ namespace fogcal::calib {
 
 namespace {
 
-// All M residuals r_k / sigma_k in one block (q has 9 parameters).
-struct NormResiduals {
+// All M residuals in one block (q has 9 parameters), whitened: L^-1 r with the lower factor L
+// of their covariance (forward substitution on the Jets; diagonal and unit weights are the
+// special cases of a diagonal L).
+struct WhitenedNormResiduals {
   const OutputMatrix* N;
-  const Eigen::VectorXd* inv_sigma;
+  const Eigen::MatrixXd* L;  // lower-triangular, M x M
   GaugeVector gauge;
 
   template <typename T>
@@ -25,13 +27,30 @@ struct NormResiduals {
     T p[kNumCoefficients];
     coefficients_from_observable(q, gauge, p);
     const CompensationMap<T> m = make_compensation_map(p);
-    for (Eigen::Index k = 0; k < N->rows(); ++k) {
+    const Eigen::Index rows = N->rows();
+    for (Eigen::Index k = 0; k < rows; ++k) {
       const double n[3] = {(*N)(k, 0), (*N)(k, 1), (*N)(k, 2)};
-      r[k] = norm_residual(m, n) * (*inv_sigma)[k];
+      T x = norm_residual(m, n);
+      for (Eigen::Index j = 0; j < k; ++j) {
+        const double l = (*L)(k, j);
+        if (l != 0.0) x -= l * r[j];
+      }
+      r[k] = x / (*L)(k, k);
     }
     return true;
   }
 };
+
+Eigen::MatrixXd weight_factor(const StaticPositions& data, const Coefficients& at,
+                              const LeastSquaresOptions& o, bool& correlated) {
+  const int m = data.size();
+  correlated = false;
+  if (o.weighting == Weighting::unit) return Eigen::MatrixXd::Identity(m, m);
+  const ResidualNoise rn = residual_noise(data, at, o.noise);
+  if (o.weighting == Weighting::diagonal) return Eigen::MatrixXd(rn.sigma().asDiagonal());
+  correlated = rn.correlated;
+  return rn.cholesky;
+}
 
 }  // namespace
 
@@ -57,22 +76,24 @@ LeastSquaresResult recalibrate_least_squares(const StaticPositions& data,
   options.validate();
   preset.validate("preset");
   if (options.check_observability) {
+    data.check_determinable("static data");
     require_observable(analyse_observability(data, preset), "static data");
   } else if (data.size() < kNumObservable) {
     throw_input_error("static data", 0, "fewer than 9 positions");
   }
   const int m = data.size();
-  Eigen::VectorXd inv_sigma = Eigen::VectorXd::Ones(m);
-  if (options.weighted) inv_sigma = residual_sigmas_dph(data, preset, options.noise).cwiseInverse();
+  LeastSquaresResult res;
+  const Eigen::MatrixXd L = weight_factor(data, preset, options, res.correlated);
 
-  NormResiduals functor{&data.N, &inv_sigma, gauge_part(preset)};
+  WhitenedNormResiduals functor{&data.N, &L, gauge_part(preset)};
   ObservableVector q = observable_part(preset);
 
   ceres::Problem::Options popt;
   popt.cost_function_ownership = ceres::TAKE_OWNERSHIP;
   ceres::Problem problem(popt);
-  auto* cost = new ceres::AutoDiffCostFunction<NormResiduals, ceres::DYNAMIC, kNumObservable>(
-      new NormResiduals(functor), m);
+  auto* cost =
+      new ceres::AutoDiffCostFunction<WhitenedNormResiduals, ceres::DYNAMIC, kNumObservable>(
+          new WhitenedNormResiduals(functor), m);
   problem.AddResidualBlock(cost, nullptr, q.data());
 
   ceres::Solver::Options sopt;
@@ -91,7 +112,6 @@ LeastSquaresResult recalibrate_least_squares(const StaticPositions& data,
   ceres::Solver::Summary summary;
   ceres::Solve(sopt, &problem, &summary);
 
-  LeastSquaresResult res;
   res.observable = q;
   res.coefficients = coefficients_from_observable(q, functor.gauge);
   res.initial_cost = summary.initial_cost;
@@ -102,25 +122,13 @@ LeastSquaresResult recalibrate_least_squares(const StaticPositions& data,
   res.termination = summary.message;
   res.reduced_chi2 = m > kNumObservable ? 2.0 * res.final_cost / (m - kNumObservable) : 0.0;
 
-  // Covariance (J^T W J)^-1 at the solution, through an equilibrated SVD.
-  Eigen::MatrixXd j = residual_jacobian_observable(data.N, res.coefficients);
-  for (int k = 0; k < m; ++k) j.row(k) *= inv_sigma[k];
-  const Eigen::VectorXd scale = j.colwise().norm().transpose();
-  const Eigen::MatrixXd js = j * scale.cwiseInverse().asDiagonal();
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd(js, Eigen::ComputeThinV);
-  const Eigen::VectorXd sv = svd.singularValues();
-  const Eigen::MatrixXd V = svd.matrixV();
-  const Eigen::MatrixXd cov_s =
-      V * sv.array().square().inverse().matrix().asDiagonal() * V.transpose();
-  res.covariance = scale.cwiseInverse().asDiagonal() * cov_s * scale.cwiseInverse().asDiagonal();
-  res.std_observable = res.covariance.diagonal().cwiseSqrt();
-  for (int i = 0; i < 6; ++i)
-    res.std_coefficients[static_cast<std::size_t>(i)] = res.std_observable[i];
-  for (int pair = 0; pair < 3; ++pair) {
-    const auto& ij = kMisalignmentPairs[static_cast<std::size_t>(pair)];
-    res.std_coefficients[static_cast<std::size_t>(ij[0])] = 0.5 * res.std_observable[6 + pair];
-    res.std_coefficients[static_cast<std::size_t>(ij[1])] = 0.5 * res.std_observable[6 + pair];
-  }
+  // Covariance (J^T C^-1 J)^-1 at the solution.
+  const Eigen::MatrixXd j = residual_jacobian_observable(data.N, res.coefficients);
+  const GaugeCovariance g =
+      gauge_covariance(L.triangularView<Eigen::Lower>().solve(j), "static data");
+  res.covariance = g.covariance;
+  res.std_observable = g.std_observable;
+  res.std_coefficients = g.std_coefficients;
   return res;
 }
 

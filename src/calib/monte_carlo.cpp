@@ -109,6 +109,11 @@ MonteCarloResult run_monte_carlo(const MonteCarloSource& source, const Estimator
   for (const auto& r : res.runs) evals += static_cast<double>(r.evaluations);
   res.evaluations_per_run = evals / options.runs;
   res.stats = coefficient_stats(res.estimates(), res.truth);
+  for (std::size_t i = 0; i < kNumCoefficients; ++i) {
+    int held = 0;
+    for (const auto& r : res.runs) held += r.at_bound[i] ? 1 : 0;
+    res.stats.at_bound_fraction[i] = static_cast<double>(held) / options.runs;
+  }
   return res;
 }
 

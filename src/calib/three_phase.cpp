@@ -11,31 +11,15 @@
 
 namespace fogcal::calib {
 
-std::string_view to_string(PhaseMode m) {
-  return m == PhaseMode::paper ? "paper" : "joint";
-}
-
-PhaseMode parse_phase_mode(std::string_view text, std::string_view field) {
-  if (text == "paper") return PhaseMode::paper;
-  if (text == "joint") return PhaseMode::joint;
-  throw_option_error(field, fmt::format("expected 'paper' or 'joint', got '{}'", text));
-}
-
-PhaseSettings paper_phase_settings(Category c) {
-  PhaseSettings s;
-  switch (c) {
-    case Category::scale_factor:
-      s.visual = Eigen::Vector3d(5.0, 2.0, 0.1);
-      break;
-    case Category::bias:
-      s.visual = Eigen::Vector3d(0.005, 0.002, 0.0001);
-      break;
-    case Category::misalignment:
-      s.visual.resize(6);
-      s.visual << 5e-4, 2e-4, 1e-5, 5e-6, 2e-6, 1e-6;
-      break;
+void NafsaKnobs::validate() const {
+  require_in_range("nafsa.cf_min", cf_min, 0.0, 1.0);
+  require_in_range("nafsa.cf_max", cf_max, 0.0, 1.0);
+  if (!(cf_min < cf_max)) {
+    throw_option_error("nafsa.cf_min",
+                       fmt::format("must be below cf_max ({} >= {})", cf_min, cf_max));
   }
-  return s;
+  require_in_range("nafsa.visual_floor", visual_floor, 0.0, 0.999);
+  if (try_number < 1) throw_option_error("nafsa.try_number", "must be at least 1");
 }
 
 void ThreePhaseOptions::validate() const {
@@ -44,28 +28,17 @@ void ThreePhaseOptions::validate() const {
                        "'lm' is not a swarm: use calib::recalibrate_least_squares (--method lm)");
   }
   const auto methods = optim::available_methods();
-  if (!methods.empty() && std::find(methods.begin(), methods.end(), method) == methods.end()) {
+  if (std::find(methods.begin(), methods.end(), method) == methods.end()) {
     throw_option_error("method", fmt::format("unknown optimiser '{}'", method));
   }
-  const Category cats[3] = {Category::scale_factor, Category::bias, Category::misalignment};
   for (int i = 0; i < 3; ++i) {
-    int n = 0;
-    category_indices(cats[i], &n);
     const PhaseSettings& p = phases[static_cast<std::size_t>(i)];
     const std::string f = fmt::format("phases[{}]", i);
-    if (p.visual.size() != n) {
-      throw_option_error(f + ".visual",
-                         fmt::format("needs {} entries, got {}", n, p.visual.size()));
-    }
-    for (Eigen::Index d = 0; d < p.visual.size(); ++d) {
-      if (!(std::isfinite(p.visual[d]) && p.visual[d] > 0.0)) {
-        throw_option_error(f + ".visual",
-                           fmt::format("entry {} must be positive, got {}", d, p.visual[d]));
-      }
-    }
     if (p.fish < 2) throw_option_error(f + ".fish", "must be at least 2");
     if (p.iterations < 1) throw_option_error(f + ".iterations", "must be at least 1");
   }
+  prior.validate();
+  nafsa.validate();
   if (joint_iterations < 1) throw_option_error("joint_iterations", "must be at least 1");
   if (joint_fish < 2) throw_option_error("joint_fish", "must be at least 2");
   if (max_cycles < 1) throw_option_error("max_cycles", "must be at least 1");
@@ -81,28 +54,55 @@ std::string ThreePhaseResult::summary() const {
       evaluations, stop);
 }
 
-namespace {
-
-Eigen::VectorXd scaled_visual(const Coefficients& preset, Category c, const ThreePhaseOptions& o) {
-  const std::size_t idx = c == Category::scale_factor ? 0 : c == Category::bias ? 1 : 2;
-  Eigen::VectorXd v = o.phases[idx].visual;
-  if (c == Category::scale_factor && o.scale_visual_to_preset) {
-    const Coefficients paper = Coefficients::paper_preset();
-    for (int i = 0; i < 3; ++i) v[i] *= preset[Kgx + i] / paper[Kgx + i];
-  }
-  return v;
-}
-
-}  // namespace
-
 optim::Bounds phase_bounds(const Coefficients& preset, Category c,
                            const ThreePhaseOptions& options) {
   int n = 0;
   const auto idx = category_indices(c, &n);
-  Eigen::VectorXd centre(n);
-  for (int i = 0; i < n; ++i) centre[i] = preset[idx[static_cast<std::size_t>(i)]];
-  return optim::Bounds::around(centre, scaled_visual(preset, c, options));
+  const auto h = box_half_widths(preset, options.box, options.prior);
+  Eigen::VectorXd centre(n), half(n);
+  for (int i = 0; i < n; ++i) {
+    centre[i] = preset[idx[static_cast<std::size_t>(i)]];
+    half[i] = h[static_cast<std::size_t>(idx[static_cast<std::size_t>(i)])];
+  }
+  return optim::Bounds::around(centre, half);
 }
+
+namespace {
+
+// One swarm over the box; the candidate from its best point. `to_coefficients` maps the
+// optimiser's x to the 12 coefficients.
+template <typename Map>
+PhaseRecord run_phase(const StaticPositions& data, IndicatorKind kind, const optim::Bounds& box,
+                      optim::MethodOptions mo, const ThreePhaseOptions& o, Map to_coefficients,
+                      Coefficients& current, double& f_current, const std::string& name) {
+  const OutputMatrix& N = data.N;
+  mo.visual = box.half_width();
+  if (o.nafsa.visual_floor > 0.0) mo.visual_min = o.nafsa.visual_floor * box.half_width();
+  mo.cf_min = o.nafsa.cf_min;
+  mo.cf_max = o.nafsa.cf_max;
+  mo.try_number = o.nafsa.try_number;
+  optim::Problem problem(
+      box,
+      [&N, kind, &to_coefficients](const Eigen::VectorXd& x) {
+        const Coefficients p = to_coefficients(x);
+        return evaluate_indicator(kind, p.data(), N);
+      },
+      name);
+  PhaseRecord rec;
+  rec.indicator_before = f_current;
+  rec.result = optim::optimise(problem, mo);
+  const Coefficients cand = to_coefficients(rec.result.best_x);
+  const double f_cand = evaluate_indicator(kind, cand.data(), N);
+  rec.indicator_after = f_cand;
+  if (f_cand <= f_current) {  // accept only what does not raise the indicator
+    current = cand;
+    f_current = f_cand;
+    rec.accepted = true;
+  }
+  return rec;
+}
+
+}  // namespace
 
 ThreePhaseResult recalibrate_three_phase(const StaticPositions& data, const Coefficients& preset,
                                          const ThreePhaseOptions& options) {
@@ -112,13 +112,13 @@ ThreePhaseResult recalibrate_three_phase(const StaticPositions& data, const Coef
   if (!data.N.allFinite()) throw_input_error("static data", 0, "outputs are not finite");
 
   const IndicatorKind kind = options.indicator;
-  const OutputMatrix& N = data.N;
   ThreePhaseResult res;
   res.method = options.method;
   res.indicator = kind;
   res.mode = options.mode;
+  res.half_widths = box_half_widths(preset, options.box, options.prior);
   Coefficients current = preset;
-  double f_current = evaluate_indicator(kind, current.data(), N);
+  double f_current = evaluate_indicator(kind, current.data(), data.N);
   res.indicator_preset = f_current;
   res.stop = "max_cycles";
 
@@ -131,79 +131,50 @@ ThreePhaseResult recalibrate_three_phase(const StaticPositions& data, const Coef
     const double f_cycle_start = f_current;
     const int nphase = options.mode == PhaseMode::paper ? 3 : 1;
     for (int ph = 0; ph < nphase; ++ph) {
-      PhaseRecord rec;
-      rec.cycle = cycle;
-      rec.indicator_before = f_current;
       optim::MethodOptions mo;
       mo.method = options.method;
       mo.seed = derive_seed(options.seed, static_cast<std::uint64_t>(cycle * 3 + ph));
       mo.stop = optim::StopCriteria{};
       mo.stop.target = options.target;
-
+      PhaseRecord rec;
       if (options.mode == PhaseMode::paper) {
         const Category c = cats[ph];
-        rec.category = c;
         int n = 0;
         const auto idx = category_indices(c, &n);
-        const optim::Bounds box = phase_bounds(preset, c, options);
         const PhaseSettings& s = options.phases[static_cast<std::size_t>(ph)];
         mo.population = s.fish;
         mo.stop.max_iterations = s.iterations;
-        mo.visual = box.half_width();
         const Coefficients base = current;
-        optim::Problem problem(
-            box,
-            [&N, base, idx, n, kind](const Eigen::VectorXd& x) {
+        rec = run_phase(
+            data, kind, phase_bounds(preset, c, options), mo, options,
+            [base, idx, n](const Eigen::VectorXd& x) {
               Coefficients p = base;
               for (int i = 0; i < n; ++i) p[idx[static_cast<std::size_t>(i)]] = x[i];
-              return evaluate_indicator(kind, p.data(), N);
+              return p;
             },
-            fmt::format("three-phase {}", ph));
-        rec.result = optim::optimise(problem, mo);
-        Coefficients cand = current;
-        for (int i = 0; i < n; ++i) cand[idx[static_cast<std::size_t>(i)]] = rec.result.best_x[i];
-        const double f_cand = evaluate_indicator(kind, cand.data(), N);
-        rec.indicator_after = f_cand;
-        if (f_cand <= f_current) {
-          current = cand;
-          f_current = f_cand;
-          rec.accepted = true;
-        }
+            current, f_current, fmt::format("three-phase {}", ph));
+        rec.category = c;
       } else {
-        rec.joint = true;
         const ObservableVector q0 = observable_part(preset);
         const GaugeVector a = gauge_part(preset);
+        const auto& h = res.half_widths;
         Eigen::VectorXd half(kNumObservable);
-        half.head<3>() = scaled_visual(preset, Category::scale_factor, options);
-        half.segment<3>(3) = scaled_visual(preset, Category::bias, options);
-        const Eigen::VectorXd ve = scaled_visual(preset, Category::misalignment, options);
-        // Visual order Egxy Egxz Egyx Egyz Egzx Egzy -> sums (xy+yx, xz+zx, yz+zy).
-        half[6] = ve[0] + ve[2];
-        half[7] = ve[1] + ve[4];
-        half[8] = ve[3] + ve[5];
-        const optim::Bounds box = optim::Bounds::around(q0, half);
+        for (int i = 0; i < 6; ++i) half[i] = h[static_cast<std::size_t>(i)];
+        for (int pair = 0; pair < 3; ++pair) {
+          const auto& ij = kMisalignmentPairs[static_cast<std::size_t>(pair)];
+          half[6 + pair] = h[static_cast<std::size_t>(ij[0])] + h[static_cast<std::size_t>(ij[1])];
+        }
         mo.population = options.joint_fish;
         mo.stop.max_iterations = options.joint_iterations;
-        mo.visual = half;
-        optim::Problem problem(
-            box,
-            [&N, a, kind](const Eigen::VectorXd& x) {
-              double p[kNumCoefficients];
-              coefficients_from_observable(x.data(), a, p);
-              return evaluate_indicator(kind, p, N);
+        rec = run_phase(
+            data, kind, optim::Bounds::around(q0, half), mo, options,
+            [a](const Eigen::VectorXd& x) {
+              return coefficients_from_observable(ObservableVector(x), a);
             },
-            "joint");
-        rec.result = optim::optimise(problem, mo);
-        const Coefficients cand =
-            coefficients_from_observable(ObservableVector(rec.result.best_x), a);
-        const double f_cand = evaluate_indicator(kind, cand.data(), N);
-        rec.indicator_after = f_cand;
-        if (f_cand <= f_current) {
-          current = cand;
-          f_current = f_cand;
-          rec.accepted = true;
-        }
+            current, f_current, "joint");
+        rec.joint = true;
       }
+      rec.cycle = cycle;
       res.evaluations += rec.result.evaluations;
       if (!options.keep_logs) rec.result.log.clear();
       res.phases.push_back(std::move(rec));
@@ -221,6 +192,30 @@ ThreePhaseResult recalibrate_three_phase(const StaticPositions& data, const Coef
   }
   res.coefficients = current;
   res.indicator_value = f_current;
+  // Estimates on the edge of their box (1 % of the half-width).
+  auto near_edge = [](double x, double centre, double half) {
+    return std::abs(x - centre) >= 0.99 * half;
+  };
+  if (options.mode == PhaseMode::paper) {
+    for (int i = 0; i < kNumCoefficients; ++i) {
+      res.at_bound[static_cast<std::size_t>(i)] =
+          near_edge(current[i], preset[i], res.half_widths[static_cast<std::size_t>(i)]);
+    }
+  } else {
+    const ObservableVector q = observable_part(current), q0 = observable_part(preset);
+    for (int i = 0; i < 6; ++i) {
+      res.at_bound[static_cast<std::size_t>(i)] =
+          near_edge(q[i], q0[i], res.half_widths[static_cast<std::size_t>(i)]);
+    }
+    for (int pair = 0; pair < 3; ++pair) {
+      const auto& ij = kMisalignmentPairs[static_cast<std::size_t>(pair)];
+      const double half = res.half_widths[static_cast<std::size_t>(ij[0])] +
+                          res.half_widths[static_cast<std::size_t>(ij[1])];
+      const bool held = near_edge(q[6 + pair], q0[6 + pair], half);
+      res.at_bound[static_cast<std::size_t>(ij[0])] = held;
+      res.at_bound[static_cast<std::size_t>(ij[1])] = held;
+    }
+  }
   return res;
 }
 

@@ -1,6 +1,7 @@
 #include "fogcal/calib/turntable.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include <fmt/format.h>
 #include <Eigen/SVD>
@@ -91,6 +92,40 @@ TurntableResult calibrate_turntable(const StaticPositions& data, const Turntable
   c[Egzx] = res.A(2, 0) / res.A(2, 2);
   c[Egzy] = res.A(2, 1) / res.A(2, 2);
   c.validate("turntable solution");
+
+  // Covariance per axis: x_i = (A_i0, A_i1, A_i2, n0_i) with s_i^2 (H^T H)^-1, mapped by the
+  // Jacobian of (K_i, Eg_i., w0_i) with respect to x_i.
+  res.covariance.setConstant(std::numeric_limits<double>::quiet_NaN());
+  res.std_coefficients.fill(std::numeric_limits<double>::quiet_NaN());
+  if (rows > 4) {
+    res.covariance.setZero();
+    const Eigen::MatrixXd HtH_inv = (H.transpose() * H).inverse();
+    const int e_of[3][2] = {{Egxy, Egxz}, {Egyx, Egyz}, {Egzx, Egzy}};
+    const int other[3][2] = {{1, 2}, {0, 2}, {0, 1}};
+    for (int i = 0; i < 3; ++i) {
+      const double s2 = (Y.col(i) - H * X.col(i)).squaredNorm() / (rows - 4);
+      const Eigen::Matrix4d cx = s2 * HtH_inv;
+      // Rows: K_i, Eg_i(first), Eg_i(second), w0_i; columns: A_i0, A_i1, A_i2, n0_i.
+      const double a = res.A(i, i);
+      Eigen::Matrix4d Jm = Eigen::Matrix4d::Zero();
+      Jm(0, i) = 1.0;
+      for (int e = 0; e < 2; ++e) {
+        const int j = other[i][e];
+        Jm(1 + e, j) = 1.0 / a;
+        Jm(1 + e, i) = -res.A(i, j) / (a * a);
+      }
+      Jm(3, 3) = 1.0 / a;
+      Jm(3, i) = -res.n0[i] / (a * a);
+      const Eigen::Matrix4d cy = Jm * cx * Jm.transpose();
+      const int idx[4] = {Kgx + i, e_of[i][0], e_of[i][1], wxo + i};
+      for (int r = 0; r < 4; ++r) {
+        for (int q = 0; q < 4; ++q) res.covariance(idx[r], idx[q]) = cy(r, q);
+      }
+    }
+    for (int i = 0; i < kNumCoefficients; ++i) {
+      res.std_coefficients[static_cast<std::size_t>(i)] = std::sqrt(res.covariance(i, i));
+    }
+  }
   return res;
 }
 

@@ -7,57 +7,111 @@
 
 #include "fogcal/core/error.hpp"
 #include "fogcal/geo/units.hpp"
+#include "fogcal/io/imu_reader.hpp"
 #include "fogcal/io/positions_csv.hpp"
-#include "fogcal/io/psins_imu.hpp"
 #include "fogcal/io/samples_csv.hpp"
 
 namespace fogcal {
 
+void StaticDataOptions::validate() const {
+  segments.validate();
+  if (min_positions < 1) throw_option_error("min_positions", "must be at least 1");
+  if (unit == GyroUnit::rad) {
+    throw_option_error("gyro_unit",
+                       "static data are rates or counts: counts | deg/h | deg/s | "
+                       "rad/s (angle increments: give --increments with counts)");
+  }
+}
+
 StaticDataKind detect_static_data_kind(const std::filesystem::path& path) {
-  if (path.extension() == ".imu") return StaticDataKind::psins_imu;
+  const std::string ext = path.extension().string();
+  if (ext == ".imu" || ext == ".bin" || ext == ".bin32" || ext == ".bin64") {
+    return StaticDataKind::imu_log;
+  }
   std::ifstream in(path);
   if (!in) throw_input_error(path.string(), 0, "no such file or not readable");
   std::string line;
   while (std::getline(in, line)) {
+    if (line.rfind("# fogcal-imu", 0) == 0) return StaticDataKind::imu_log;
     if (line.empty() || line[0] == '#' || line == "\r") continue;
     if (line.rfind("position,", 0) == 0 || line.find(",dwell_s") != std::string::npos) {
       return StaticDataKind::positions_csv;
     }
     if (line.rfind("t,", 0) == 0) return StaticDataKind::samples_csv;
-    if (line[0] == '%') return StaticDataKind::psins_imu;
+    if (line[0] == '%') return StaticDataKind::imu_log;
     break;
   }
   throw_input_error(path.string(), 1,
                     "unrecognised format: expected a positions CSV (header position,dwell_s,Ngx,"
-                    "Ngy,Ngz), a samples CSV (header t,Ngx,Ngy,Ngz) or a PSINS .imu log");
+                    "Ngy,Ngz), a samples CSV (header t,Ngx,Ngy,Ngz), a fogcal IMU CSV or a PSINS "
+                    "log (.imu, .bin)");
 }
 
-StaticPositions load_static_data(const std::filesystem::path& path, const StaticDataOptions& o) {
-  StaticPositions p;
+namespace {
+
+// An IMU log as gyro samples: rates in deg/h for physical units, output units for counts.
+SampleLog samples_of(const RawImuLog& imu, GyroUnit& unit) {
+  SampleLog s;
+  s.source = imu.source;
+  s.t_s = imu.t_s;
+  const auto n = static_cast<Eigen::Index>(imu.size());
+  s.N.resize(n, 3);
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const double T =
+        k > 0 ? imu.t_s[static_cast<std::size_t>(k)] - imu.t_s[static_cast<std::size_t>(k - 1)]
+              : imu.dt_s;
+    s.N.row(k) = gyro_model_rate(imu, imu.gyro.col(k), T).transpose();
+  }
+  unit = imu.gyro_unit == GyroUnit::counts ? GyroUnit::counts : GyroUnit::dph;
+  return s;
+}
+
+}  // namespace
+
+StaticData load_static_data(const std::filesystem::path& path, const StaticDataOptions& o) {
+  o.validate();
+  StaticData d;
+  d.source = path.string();
+  d.unit = o.unit;
   switch (detect_static_data_kind(path)) {
     case StaticDataKind::positions_csv:
-      p = read_positions_csv(path);
+      if (o.increments) throw_option_error("increments", "a positions CSV holds mean rates");
+      d.positions = read_positions_csv(path);
       break;
-    case StaticDataKind::samples_csv:
-      p = positions_from_samples(read_samples_csv(path), o.segments);
+    case StaticDataKind::samples_csv: {
+      SampleLog s = read_samples_csv(path);
+      if (o.increments) {
+        // Increment over each sample interval -> rate.
+        for (std::size_t k = 0; k < s.size(); ++k) {
+          const double T = k > 0 ? s.t_s[k] - s.t_s[k - 1] : s.t_s[1] - s.t_s[0];
+          s.N.row(static_cast<Eigen::Index>(k)) /= T;
+        }
+      }
+      d.positions = positions_from_samples(s, o.segments);
       break;
-    case StaticDataKind::psins_imu: {
-      const ImuLog imu = read_psins_imu(path);
-      SampleLog s;
-      s.source = imu.source;
-      s.t_s = imu.t_s;
-      s.N = (imu.dtheta_rad.transpose() / (imu.dt_s * units::kDph));  // deg/h
-      p = positions_from_samples(s, o.segments);
-      p.site = imu.pos0;
+    }
+    case StaticDataKind::imu_log: {
+      const RawImuLog imu = read_imu_log(path);
+      GyroUnit unit = GyroUnit::counts;
+      d.positions = positions_from_samples(samples_of(imu, unit), o.segments);
+      if (o.unit != GyroUnit::counts && o.unit != unit) {
+        throw_option_error("gyro_unit",
+                           fmt::format("'{}' states its own unit ({}, read as {}); do not declare "
+                                       "{}",
+                                       path.string(), to_string(imu.gyro_unit), to_string(unit),
+                                       to_string(o.unit)));
+      }
+      d.unit = unit;
+      d.positions.site = imu.pos0;
       break;
     }
   }
-  if (p.size() < o.min_positions) {
+  if (d.positions.size() < o.min_positions) {
     throw_input_error(path.string(), 0,
-                      fmt::format("{} static position(s) found; at least {} are needed", p.size(),
-                                  o.min_positions));
+                      fmt::format("{} static position(s) found; at least {} are needed",
+                                  d.positions.size(), o.min_positions));
   }
-  return p;
+  return d;
 }
 
 }  // namespace fogcal

@@ -193,6 +193,7 @@ StaticPositions positions_from_samples(const SampleLog& log, const StaticSegment
       means.push_back(robust_mean(X, 0, idx.size(), o.reject_sigma));
       p.labels.push_back(l);
       p.dwell_s.push_back(static_cast<double>(idx.size()) * dt);
+      p.start_s.push_back(log.t_s[idx.front()] - log.t_s.front());
     }
   } else {
     const auto segs = detect_static_segments(log.N, dt, o);
@@ -200,6 +201,7 @@ StaticPositions positions_from_samples(const SampleLog& log, const StaticSegment
       means.push_back(robust_mean(log.N, segs[s].begin, segs[s].end, o.reject_sigma));
       p.labels.push_back(fmt::format("S{:02d}", s + 1));
       p.dwell_s.push_back(static_cast<double>(segs[s].end - segs[s].begin) * dt);
+      p.start_s.push_back(log.t_s[segs[s].begin] - log.t_s.front());
     }
   }
   p.N.resize(static_cast<Eigen::Index>(means.size()), 3);

@@ -91,14 +91,6 @@ void Coefficients::validate(std::string_view source) const {
   }
 }
 
-nlohmann::json to_json(const Coefficients& c) {
-  nlohmann::ordered_json j = nlohmann::ordered_json::object();
-  for (int i = 0; i < kNumCoefficients; ++i) {
-    j[std::string(kCoefficientNames[static_cast<std::size_t>(i)])] = c[i];
-  }
-  return nlohmann::json::parse(j.dump());  // nlohmann::json sorts keys; values are identical
-}
-
 Coefficients coefficients_from_json(const nlohmann::json& j, std::string_view source) {
   if (!j.is_object()) throw_input_error(source, 0, "expected a JSON object of the 12 coefficients");
   Coefficients c;
@@ -133,10 +125,7 @@ Coefficients read_coefficients(const std::filesystem::path& path) {
 }
 
 void write_coefficients(const std::filesystem::path& path, const Coefficients& c, bool force) {
-  nlohmann::ordered_json j = nlohmann::ordered_json::object();
-  for (int i = 0; i < kNumCoefficients; ++i) {
-    j[std::string(kCoefficientNames[static_cast<std::size_t>(i)])] = c[i];
-  }
+  const nlohmann::ordered_json j = c;
   write_text_file(path, j.dump(2) + "\n", force);
 }
 

@@ -6,17 +6,6 @@
 
 namespace fogcal {
 
-std::string_view to_string(IndicatorKind k) {
-  return k == IndicatorKind::sigma ? "sigma" : "rms";
-}
-
-IndicatorKind parse_indicator(std::string_view text, std::string_view field) {
-  if (text == "sigma") return IndicatorKind::sigma;
-  if (text == "rms") return IndicatorKind::rms;
-  throw_option_error(field,
-                     std::string("expected 'sigma' or 'rms', got '") + std::string(text) + "'");
-}
-
 namespace {
 
 // Sums of d_k - shift and (d_k - shift)^2 over all positions. The shift (first d_k) keeps the

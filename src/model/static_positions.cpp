@@ -1,5 +1,8 @@
 #include "fogcal/model/static_positions.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include <fmt/format.h>
 #include <Eigen/SVD>
 
@@ -7,15 +10,58 @@
 
 namespace fogcal {
 
+void StaticPositions::check_consistent(std::string_view source) const {
+  const auto m = static_cast<std::size_t>(size());
+  if (dwell_s.size() != m || start_s.size() != m || labels.size() != m ||
+      (attitudes && attitudes->size() != m)) {
+    throw_input_error(
+        source, 0,
+        fmt::format("{} positions but {} dwell times, {} start times, {} labels{}", m,
+                    dwell_s.size(), start_s.size(), labels.size(),
+                    attitudes ? fmt::format(", {} attitudes", attitudes->size()) : std::string()));
+  }
+  for (std::size_t k = 0; k < m; ++k) {
+    if (!(dwell_s[k] > 0.0) || !std::isfinite(start_s[k])) {
+      throw_input_error(source, 0,
+                        fmt::format("position {}: dwell {} s at {} s is not valid", labels[k],
+                                    dwell_s[k], start_s[k]));
+    }
+  }
+  // Dwells in time order must not overlap.
+  std::vector<std::size_t> order(m);
+  for (std::size_t k = 0; k < m; ++k) order[k] = k;
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return start_s[a] < start_s[b]; });
+  for (std::size_t i = 1; i < m; ++i) {
+    const std::size_t a = order[i - 1], b = order[i];
+    if (start_s[b] < start_s[a] + dwell_s[a] - 1e-9 * std::max(1.0, dwell_s[a])) {
+      throw_input_error(source, 0,
+                        fmt::format("positions {} and {} overlap in time ({} s + {} s > {} s)",
+                                    labels[a], labels[b], start_s[a], dwell_s[a], start_s[b]));
+    }
+  }
+}
+
+void StaticPositions::assume_back_to_back() {
+  start_s.clear();
+  double t = 0.0;
+  for (double d : dwell_s) {
+    start_s.push_back(t);
+    t += d;
+  }
+}
+
 StaticPositions StaticPositions::select(const std::vector<int>& rows) const {
   StaticPositions out;
   out.N.resize(static_cast<Eigen::Index>(rows.size()), 3);
   if (attitudes) out.attitudes.emplace();
   out.site = site;
+  const bool timed = start_s.size() == dwell_s.size();
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const auto r = static_cast<std::size_t>(rows[i]);
     out.N.row(static_cast<Eigen::Index>(i)) = N.row(rows[i]);
     out.dwell_s.push_back(dwell_s[r]);
+    if (timed) out.start_s.push_back(start_s[r]);
     out.labels.push_back(labels[r]);
     if (attitudes) out.attitudes->push_back((*attitudes)[r]);
   }

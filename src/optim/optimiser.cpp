@@ -43,6 +43,10 @@ OptimResult optimise(const Problem& problem, const MethodOptions& options) {
     NafsaOptions o;
     o.fish = options.population;
     o.visual = options.visual;
+    o.cf_min = options.cf_min;
+    o.cf_max = options.cf_max;
+    o.visual_min = options.visual_min;
+    o.try_number = options.try_number;
     o.stop = options.stop;
     o.seed = options.seed;
     return nafsa(problem, o);

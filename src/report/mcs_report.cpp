@@ -13,9 +13,7 @@ using namespace calib;  // this file renders calib results throughout
 namespace {
 
 nlohmann::ordered_json coef_object(const std::array<double, kNumCoefficients>& v) {
-  nlohmann::ordered_json j = nlohmann::ordered_json::object();
-  for (std::size_t i = 0; i < kNumCoefficients; ++i) j[std::string(kCoefficientNames[i])] = v[i];
-  return j;
+  return coefficient_object(v);
 }
 
 nlohmann::ordered_json obs_object(const ObservableVector& v) {
@@ -39,6 +37,27 @@ std::string unit_suffix(int i) {
 
 }  // namespace
 
+nlohmann::ordered_json noise_json(const GyroNoiseOptions& n) {
+  nlohmann::ordered_json j = nlohmann::json::parse(noise::to_json(n.model()).dump());
+  j["bias_model"] = std::string(enum_name(kBiasModelNames, n.bias_model()));
+  j["sf_jitter_ppm"] = n.sf_jitter_ppm;
+  j["quantisation"] = n.quantisation;
+  return j;
+}
+
+std::string noise_text(const GyroNoiseOptions& n) {
+  const noise::NoiseTerms& t = n.axes[0];
+  std::string s = fmt::format("ARW {:.4g} deg/sqrt(h), bias instability {:.4g} deg/h ",
+                              n.arw_deg_rth(), n.bias_instability_dph());
+  s += n.bias_model() == BiasModel::flicker
+           ? std::string("(flicker: Allan floor 0.664 B)")
+           : fmt::format("(one Gauss-Markov process, tau {:.4g} s)", t.gauss_markov.tau_s);
+  if (t.random_walk > 0.0) s += fmt::format(", RRW {:.4g} (deg/h)/sqrt(h)", 60.0 * t.random_walk);
+  s += fmt::format(", scale-factor jitter {:.4g} ppm{}", n.sf_jitter_ppm,
+                   n.uniform() ? "" : " (axis x; the axes differ)");
+  return s;
+}
+
 nlohmann::ordered_json mcs_study_json(const McsStudyResult& r) {
   nlohmann::ordered_json j;
   j["indicator"] = std::string(to_string(r.indicator));
@@ -48,14 +67,14 @@ nlohmann::ordered_json mcs_study_json(const McsStudyResult& r) {
   j["scenario"] = {{"lat_deg", r.scenario.site.lat_deg()},
                    {"dwell_s", r.scenario.dwell_s},
                    {"positions", r.observability.positions},
-                   {"noise",
-                    {{"arw_deg_rth", r.scenario.noise.arw_deg_rth},
-                     {"bias_instability_dph", r.scenario.noise.bias_instability_dph},
-                     {"bias_corr_s", r.scenario.noise.bias_corr_s},
-                     {"sf_jitter_ppm", r.scenario.noise.sf_jitter_ppm},
-                     {"quantisation", r.scenario.noise.quantisation}}}};
-  j["truth"] = coef_object(r.truth.v);
-  j["preset"] = coef_object(r.preset.v);
+                   {"noise", noise_json(r.scenario.noise)}};
+  j["truth_mode"] = std::string(enum_name(kTruthModeNames, r.truth_mode));
+  j["box"] = std::string(enum_name(kBoxKindNames, r.box));
+  j["prior"] = {{"scale_factor_ppm", r.prior.scale_factor_ppm},
+                {"bias_dph", r.prior.bias_dph},
+                {"misalignment_arcsec", r.prior.misalignment_arcsec}};
+  j["truth"] = r.truth;
+  j["preset"] = r.preset;
   j["crlb"] = coef_object(r.crlb.std_coefficients);
   j["crlb_observable"] = obs_object(r.crlb.std_observable);
   j["crlb_note"] =
@@ -79,6 +98,7 @@ nlohmann::ordered_json mcs_study_json(const McsStudyResult& r) {
     mj["std"] = coef_object(m.mc.stats.std);
     mj["rmse"] = coef_object(m.mc.stats.rmse);
     mj["relative_error"] = coef_object(m.mc.stats.relative_error);
+    mj["at_bound_fraction"] = coef_object(m.mc.stats.at_bound_fraction);
     std::array<double, kNumCoefficients> ratio{};
     for (std::size_t i = 0; i < kNumCoefficients; ++i) {
       ratio[i] = m.mc.stats.std[i] / r.crlb.std_coefficients[i];
@@ -103,13 +123,19 @@ std::string table3_markdown(const McsStudyResult& r) {
       "# Table 3 - Monte Carlo identification ({} runs, seed {}, indicator {}, phases {})\n\n",
       r.runs, r.seed, to_string(r.indicator), to_string(r.mode));
   s += fmt::format(
-      "Scenario: {} positions, {} deg N, {} s dwell, ARW {} deg/sqrt(h), bias instability {} "
-      "deg/h (tau {} s), scale-factor jitter {} ppm. Observability: rank {} of 12, condition "
-      "{:.3g}; Egxy-Egyx, Egxz-Egzx, Egyz-Egzy are unobservable.\n\n",
+      "Scenario: {} positions, {} deg N, {} s dwell, {}. Observability: rank {} of 12, "
+      "condition {:.3g}; Egxy-Egyx, Egxz-Egzx, Egyz-Egzy are unobservable.\n\n",
       r.observability.positions, r.scenario.site.lat_deg(), r.scenario.dwell_s,
-      r.scenario.noise.arw_deg_rth, r.scenario.noise.bias_instability_dph,
-      r.scenario.noise.bias_corr_s, r.scenario.noise.sf_jitter_ppm, r.observability.rank,
-      r.observability.condition_number);
+      noise_text(r.scenario.noise), r.observability.rank, r.observability.condition_number);
+  s += r.truth_mode == TruthMode::preset
+           ? "Truth = preset (the paper's set-up): the truth sits at the centre of every search "
+             "box, so a swarm's small spread may be the box's, not the data's.\n\n"
+           : fmt::format(
+                 "Truth {} the preset (prior ±{} ppm, ±{} deg/h, ±{} arcsec; "
+                 "search box: {}): the truth is not at the centre of the box.\n\n",
+                 r.truth_mode == TruthMode::prior ? "drawn from the prior around" : "given, not",
+                 r.prior.scale_factor_ppm, r.prior.bias_dph, r.prior.misalignment_arcsec,
+                 enum_name(kBoxKindNames, r.box));
   s += "Relative error = |mean - truth| / |truth| (K in ppm, the rest as plain ratios). CRLB: "
        "Cramer-Rao bound at the truth with the gauge fixed; for the individual misalignments it "
        "is std(sum)/2 and holds only for gauge-fixed unbiased estimators (a box-limited swarm "
@@ -120,15 +146,18 @@ std::string table3_markdown(const McsStudyResult& r) {
   for (const auto& m : r.methods) {
     s += fmt::format("## {} - {:.0f} evaluations per run, {:.3f} s wall\n\n", m.name,
                      m.mc.evaluations_per_run, m.mc.wall_s);
-    s += "| coef | truth | preset | mean | rel. error | std | RMSE | CRLB | std/CRLB |\n";
-    s += "|---|---|---|---|---|---|---|---|---|\n";
+    s += "| coef | truth | preset | mean | rel. error | std | RMSE | CRLB | std/CRLB | held by "
+         "box |\n";
+    s += "|---|---|---|---|---|---|---|---|---|---|\n";
     for (int i = 0; i < kNumCoefficients; ++i) {
       const auto u = static_cast<std::size_t>(i);
+      const double held = m.mc.stats.at_bound_fraction[u];
       s += fmt::format(
-          "| {}{} | {:.10g} | {:.10g} | {:.10g} | {} | {:.4g} | {:.4g} | {:.4g} | {:.3g} |\n",
+          "| {}{} | {:.10g} | {:.10g} | {:.10g} | {} | {:.4g} | {:.4g} | {:.4g} | {:.3g} | {} |\n",
           kCoefficientNames[u], unit_suffix(i), r.truth[i], r.preset[i], m.mc.stats.mean[u],
           rel_text(i, m.mc.stats.relative_error[u]), m.mc.stats.std[u], m.mc.stats.rmse[u],
-          r.crlb.std_coefficients[u], m.mc.stats.std[u] / r.crlb.std_coefficients[u]);
+          r.crlb.std_coefficients[u], m.mc.stats.std[u] / r.crlb.std_coefficients[u],
+          held > 0.0 ? fmt::format("**{:.0f} %**", 100.0 * held) : std::string("-"));
     }
     const ObservableVector q_true = observable_part(r.truth);
     const ObservableVector q_preset = observable_part(r.preset);
@@ -137,7 +166,7 @@ std::string table3_markdown(const McsStudyResult& r) {
                              ? std::abs(m.observable.mean[i] - q_true[i]) / std::abs(q_true[i])
                              : std::nan("");
       s += fmt::format(
-          "| {} (rad) | {:.10g} | {:.10g} | {:.10g} | {} | {:.4g} | {:.4g} | {:.4g} | {:.3g} |\n",
+          "| {} (rad) | {:.10g} | {:.10g} | {:.10g} | {} | {:.4g} | {:.4g} | {:.4g} | {:.3g} | |\n",
           kObservableNames[static_cast<std::size_t>(i)], q_true[i], q_preset[i],
           m.observable.mean[i], rel_text(i, rel), m.observable.std[i], m.observable.rmse[i],
           r.crlb.std_observable[i], m.observable.std[i] / r.crlb.std_observable[i]);

@@ -20,7 +20,8 @@ enum Stream : std::uint64_t {
   kRecalData = 2,
   kRecalSwarm = 3,
   kStaticLog = 4,
-  kLakeLog = 5
+  kLakeLog = 5,
+  kDriftedStudy = 6
 };
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
@@ -58,14 +59,26 @@ ReproduceResult run_reproduction(const ReproduceOptions& o, const ReproduceProgr
   r.preset = Coefficients::paper_preset();
   r.now = drifted_coefficients(r.preset);
 
-  // 1. Table 3, Figs. 1-4: the paper's simulated study (truth = preset, reproduction.md).
+  // 1. Table 3, Figs. 1-4: the paper's simulated study (truth = preset, the paper's Table 1
+  // box and sigma indicator, reproduction.md).
   calib::McsStudyOptions study;
   study.methods = {"nafsa", "oafsa", "safsa", "lm", "turntable"};
   study.runs = o.quick ? std::min(o.runs, 20) : o.runs;
   study.seed = derive_seed(o.seed, kTable3);
   study.threads = o.threads;
+  study.truth_mode = calib::TruthMode::preset;
+  study.estimators.three_phase = calib::ThreePhaseOptions{};  // the paper's settings
   r.table3 = calib::run_mcs_study(study, [&](const std::string& m, int done, int total) {
     report("Table 3 (" + m + ")", static_cast<double>(done) / total);
+  });
+  // 1b. The same study with a drifted truth drawn from the prior: the box is still the
+  // paper's, but the truth no longer sits at its centre.
+  calib::McsStudyOptions drifted = study;
+  drifted.seed = derive_seed(o.seed, kDriftedStudy);
+  drifted.truth_mode = calib::TruthMode::prior;
+  drifted.trace_methods.clear();
+  r.table3_drifted = calib::run_mcs_study(drifted, [&](const std::string& m, int done, int total) {
+    report("drifted truth (" + m + ")", static_cast<double>(done) / total);
   });
 
   // 2. Recalibration of the drifted triad from a fresh 24-position data set.
@@ -75,8 +88,7 @@ ReproduceResult run_reproduction(const ReproduceOptions& o, const ReproduceProgr
   const StaticPositions data = simulate_static(fresh).positions;
   r.sets.push_back({"conventional", "stale turntable presets (paper Table 3 preset column)",
                     r.preset, indicator_rms(r.preset.data(), data.N), 0});
-  const calib::ThreePhaseOptions paper_swarm;  // Table 1 settings, sigma indicator
-  const calib::LeastSquaresOptions lm;
+  calib::EstimatorSettings paper;  // Table 1 settings, sigma indicator; GLS with Table 4 noise
   const struct {
     const char* name;
     const char* method;
@@ -88,7 +100,7 @@ ReproduceResult run_reproduction(const ReproduceOptions& o, const ReproduceProgr
   };
   for (const auto& m : recal) {
     report("recalibration (" + std::string(m.name) + ")", 0.0);
-    const calib::Estimator est = calib::make_estimator(m.method, r.preset, paper_swarm, lm);
+    const calib::Estimator est = calib::make_estimator(m.method, r.preset, paper);
     const calib::RunOutput out = est(data, derive_seed(o.seed, kRecalSwarm));
     r.sets.push_back(
         {m.name, m.how, out.estimate, indicator_rms(out.estimate.data(), data.N), out.evaluations});

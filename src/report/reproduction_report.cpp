@@ -151,10 +151,8 @@ nlohmann::ordered_json reproduction_json(const ReproduceResult& r) {
       {"lat_deg", r.table3.scenario.site.lat_deg()},
       {"dwell_s", r.table3.scenario.dwell_s},
       {"positions", r.table3.scenario.attitudes.empty() ? 24 : r.table3.scenario.attitudes.size()},
-      {"arw_deg_rth", r.table3.scenario.noise.arw_deg_rth},
-      {"bias_instability_dph", r.table3.scenario.noise.bias_instability_dph},
-      {"bias_corr_s", r.table3.scenario.noise.bias_corr_s},
-      {"sf_jitter_ppm", r.table3.scenario.noise.sf_jitter_ppm}};
+      {"noise", noise_json(r.table3.scenario.noise)}};
+  j["table3_drifted"] = mcs_study_json(r.table3_drifted);
   return j;
 }
 
@@ -171,14 +169,12 @@ std::string reproduction_markdown(const ReproduceResult& r) {
       r.options.quick ? " --quick" : "", r.options.seed, r.wall_s));
   add(fmt::format(
       "Scenario: {} static positions (cube: 6 faces up x 4 headings) at {:.1f} deg N, "
-      "{:.0f} s each; sensor of the paper's Table 4 (ARW {} deg/sqrt(h), bias "
-      "instability {} deg/h as Gauss-Markov with tau = {:.0f} s, scale-factor jitter {} "
-      "ppm); truth = the preset column of Table 3; {} Monte Carlo runs; indicator "
-      "`{}`.\n\n",
+      "{:.0f} s each; sensor of the paper's Table 4: {}; truth = the preset column of Table 3 "
+      "(the paper's set-up: the truth at the centre of every search box); {} Monte Carlo runs; "
+      "indicator `{}`. A second study below draws the truth from a prior instead.\n\n",
       t3.scenario.attitudes.empty() ? 24 : static_cast<int>(t3.scenario.attitudes.size()),
-      t3.scenario.site.lat_deg(), t3.scenario.dwell_s, t3.scenario.noise.arw_deg_rth,
-      t3.scenario.noise.bias_instability_dph, t3.scenario.noise.bias_corr_s,
-      t3.scenario.noise.sf_jitter_ppm, t3.runs, to_string(t3.indicator)));
+      t3.scenario.site.lat_deg(), t3.scenario.dwell_s, noise_text(t3.scenario.noise), t3.runs,
+      to_string(t3.indicator)));
 
   // --- Table 3 side by side.
   add("## Table 3 — MCS identification, side by side\n\n");
@@ -227,6 +223,35 @@ std::string reproduction_markdown(const ReproduceResult& r) {
   }
   add("\n\n![Fig. 1](fig1_scale_factors.png)\n![Fig. 2](fig2_biases.png)\n![Fig. "
       "3](fig3_misalignments.png)\n\n");
+
+  // --- The drifted-truth study.
+  {
+    const calib::McsStudyResult& d = r.table3_drifted;
+    add("## Table 3 again, with the truth drawn from a prior\n\n");
+    add(fmt::format(
+        "The paper's preset equals its truth, so every search box is centred on the answer. "
+        "Here the truth is drawn from a prior around the preset (±{} ppm, ±{} deg/h, ±{} arcsec "
+        "as 3 sigma), the swarms keep the paper's Table 1 box, and everything else is as above "
+        "({} runs). \"held\" is the fraction of runs in which the estimate ended within 1 % of "
+        "its box edge: that value is the box's, not the data's. RMSE is against the truth.\n\n",
+        d.prior.scale_factor_ppm, d.prior.bias_dph, d.prior.misalignment_arcsec, d.runs));
+    add("| coef | truth − preset |");
+    for (const auto& m : d.methods) add(fmt::format(" {} RMSE | {} held |", m.name, m.name));
+    add(" CRLB |\n|---|---|");
+    for (std::size_t i = 0; i < d.methods.size(); ++i) add("---|---|");
+    add("---|\n");
+    for (int c = 0; c < kNumCoefficients; ++c) {
+      const auto cs = static_cast<std::size_t>(c);
+      add(fmt::format("| {} | {:+.3e} |", kCoefficientNames[cs], d.truth[c] - d.preset[c]));
+      for (const auto& m : d.methods) {
+        const double held = m.mc.stats.at_bound_fraction[cs];
+        add(fmt::format(" {} | {} |", sci(m.mc.stats.rmse[cs]),
+                        held > 0.0 ? fmt::format("**{:.0f} %**", 100.0 * held) : std::string("—")));
+      }
+      add(fmt::format(" {} |\n", sci(d.crlb.std_coefficients[cs])));
+    }
+    add("\n");
+  }
 
   // --- Observability.
   add("## What the Earth-rate norm can observe\n\n");

@@ -9,6 +9,7 @@
 #include "fogcal/geo/earth.hpp"
 #include "fogcal/geo/units.hpp"
 #include "fogcal/model/fog_model.hpp"
+#include "fogcal/noise/noise_generator.hpp"
 
 namespace fogcal {
 
@@ -139,11 +140,12 @@ ImuSimResult simulate_imu(const TrajectorySpec& spec, const ImuSimOptions& optio
   Rng gnss_rng(derive_seed(options.seed, 3));
   std::normal_distribution<double> n01(0.0, 1.0);
   const GyroNoiseOptions& gn = options.gyro_noise;
-  const double white_dph = units::arw_to_density_dph_rthz(gn.arw_deg_rth) / std::sqrt(dt);
-  std::array<GaussMarkov, 3> gm{GaussMarkov(gn.bias_instability_dph, gn.bias_corr_s),
-                                GaussMarkov(gn.bias_instability_dph, gn.bias_corr_s),
-                                GaussMarkov(gn.bias_instability_dph, gn.bias_corr_s)};
-  for (auto& g : gm) g.reset(gyro_rng);
+  std::vector<noise::NoiseGenerator> gyro_noise;
+  for (int i = 0; i < 3; ++i) {
+    gyro_noise.emplace_back(gn.axes[static_cast<std::size_t>(i)], dt,
+                            derive_seed(options.seed, 10 + static_cast<std::uint64_t>(i)),
+                            gn.flicker);
+  }
   Eigen::Vector3d jitter;
   for (int i = 0; i < 3; ++i) jitter[i] = 1.0 + 1e-6 * gn.sf_jitter_ppm * n01(gyro_rng);
   Eigen::Vector3d carry = Eigen::Vector3d::Zero();
@@ -174,8 +176,7 @@ ImuSimResult simulate_imu(const TrajectorySpec& spec, const ImuSimOptions& optio
                    // Gyro: true mean rate in deg/h plus noise, then the FOG model.
                    Eigen::Vector3d w_dph = dth / (dt * units::kDph);
                    for (int i = 0; i < 3; ++i) {
-                     w_dph[i] += gm[static_cast<std::size_t>(i)].step(dt, gyro_rng);
-                     if (white_dph > 0.0) w_dph[i] += white_dph * n01(gyro_rng);
+                     w_dph[i] += gyro_noise[static_cast<std::size_t>(i)].next();
                    }
                    Eigen::Vector3d out;
                    fog_forward(options.now.data(), w_dph.data(), out.data());

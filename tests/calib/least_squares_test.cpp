@@ -59,87 +59,107 @@ TEST(LeastSquares, BadOptionsAndPreset) {
   o.max_iterations = 0;
   EXPECT_THROW(recalibrate_least_squares(data, Coefficients::paper_preset(), o), OptionError);
   o = {};
-  o.noise.arw_deg_rth = -1.0;
+  o.noise.axes[1].white = -1.0;
   EXPECT_THROW(recalibrate_least_squares(data, Coefficients::paper_preset(), o), OptionError);
   Coefficients bad = Coefficients::paper_preset();
   bad[Kgy] = -1.0;
   EXPECT_THROW(recalibrate_least_squares(data, bad), InputError);
 }
 
-TEST(CramerRao, NoiseModelTerms) {
-  PositionNoiseModel m;
-  m.bias_instability_dph = 0.0;
-  m.sf_jitter_ppm = 0.0;
-  m.arw_deg_rth = 0.0005;  // 0.03 (deg/h)/sqrt(Hz)
-  EXPECT_NEAR(m.residual_variance_dph2(300.0, Eigen::Vector3d(0, 10, 10)), 0.03 * 0.03 / 300.0,
-              1e-15);
-  // A Gauss-Markov bias averaged over T >> tau: variance -> sigma^2 2 tau / T.
-  m.arw_deg_rth = 0.0;
-  m.bias_instability_dph = 0.01;
-  m.bias_corr_s = 1.0;
-  EXPECT_NEAR(m.residual_variance_dph2(1e4, Eigen::Vector3d(0, 0, 15)), 1e-4 * 2.0 / 1e4,
-              1e-3 * 2e-8);
-  // ... over T << tau: -> sigma^2.
-  m.bias_corr_s = 1e6;
-  EXPECT_NEAR(m.residual_variance_dph2(1.0, Eigen::Vector3d(0, 0, 15)), 1e-4, 1e-8);
-}
-
-TEST(CramerRao, BoundScalesWithNoise) {
-  const StaticPositions data = testing::noise_free_positions();
-  PositionNoiseModel m;
-  m.bias_instability_dph = 0.0;
-  m.sf_jitter_ppm = 0.0;
-  const CramerRaoBound b1 = cramer_rao_bound(data, Coefficients::paper_preset(), m);
-  m.arw_deg_rth *= 2.0;
-  const CramerRaoBound b2 = cramer_rao_bound(data, Coefficients::paper_preset(), m);
-  for (int i = 0; i < kNumObservable; ++i) {
-    EXPECT_GT(b1.std_observable[i], 0.0);
-    EXPECT_NEAR(b2.std_observable[i] / b1.std_observable[i], 2.0, 1e-9);
+TEST(LeastSquares, UndeterminedDataRefusedByTheLibrary) {
+  // Eight attitudes three times: 24 positions but a quadric of rank < 9; the library itself
+  // refuses (not only the CLI).
+  std::vector<Attitude> atts;
+  for (int rep = 0; rep < 3; ++rep) {
+    for (const Attitude& a : std::vector<Attitude>{{0, 0, 0},
+                                                   {0, 0, 90},
+                                                   {180, 0, 0},
+                                                   {180, 0, 90},
+                                                   {0, 90, 0},
+                                                   {0, 90, 90},
+                                                   {0, -90, 0},
+                                                   {0, -90, 90}}) {
+      atts.push_back(a);
+    }
   }
-  EXPECT_DOUBLE_EQ(b1.std_coefficients[Egxy], 0.5 * b1.std_observable[6]);
+  StaticSimOptions sim;
+  sim.attitudes = atts;
+  const StaticPositions data = simulate_static(sim).positions;
+  EXPECT_THROW(recalibrate_least_squares(data, Coefficients::paper_preset()), InputError);
 }
 
-TEST(CramerRao, MonteCarloStdOfLmAttainsTheBound) {
-  // Small scenario: white noise only (the model's assumption: independent positions), a noise
-  // level that keeps LM in its linear regime.
+TEST(LeastSquares, GeneralisedWeightsNoWorseThanUnitWeightsUnderFlicker) {
+  // With flicker bias instability the dwell means are correlated: GLS (the full covariance) is
+  // the best linear unbiased estimator and must scatter no more than unit weights (measured:
+  // up to 10 % less; its attaining the bound is the test below).
   StaticSimOptions sim;
-  sim.noise = GyroNoiseOptions::none();
-  sim.noise.arw_deg_rth = 0.0005;
-  sim.dwell_s = 100.0;
-  const int runs = testing::sanitized() ? 200 : 400;
-  LeastSquaresOptions lo;
-  lo.noise = PositionNoiseModel::from(sim.noise);
-  MonteCarloSource src;
-  src.scenario = sim;
-  MonteCarloOptions mo;
-  mo.runs = runs;
-  mo.seed = 2024;
-  const Coefficients preset = sim.truth;
-  const MonteCarloResult mc = run_monte_carlo(
-      src,
-      [&](const StaticPositions& d, std::uint64_t) {
-        const LeastSquaresResult r = recalibrate_least_squares(d, preset, lo);
-        return RunOutput{r.coefficients, r.final_cost, r.evaluations, r.iterations};
-      },
-      mo);
-  StaticSimOptions clean_sim = sim;
-  clean_sim.noise = GyroNoiseOptions::none();
-  const StaticPositions clean = simulate_static(clean_sim).positions;
-  const CramerRaoBound bound = cramer_rao_bound(clean, sim.truth, lo.noise);
-  // Statistics of q over the runs.
-  std::vector<ObservableVector> qs;
-  for (const auto& r : mc.runs) qs.push_back(observable_part(r.estimate));
+  sim.dwell_s = 300.0;
+  const int runs = testing::sanitized() ? 60 : 200;
+  auto spread = [&](Weighting w) {
+    LeastSquaresOptions lo;
+    lo.weighting = w;
+    lo.noise = sim.noise;
+    std::vector<ObservableVector> qs;
+    for (int r = 0; r < runs; ++r) {
+      StaticSimOptions s = sim;
+      s.seed = 5000 + static_cast<std::uint64_t>(r);
+      qs.push_back(
+          recalibrate_least_squares(simulate_static(s).positions, sim.truth, lo).observable);
+    }
+    ObservableVector mean = ObservableVector::Zero(), sd = ObservableVector::Zero();
+    for (const auto& q : qs) mean += q / runs;
+    for (const auto& q : qs) sd += (q - mean).cwiseAbs2() / (runs - 1);
+    return ObservableVector(sd.cwiseSqrt());
+  };
+  const ObservableVector gls = spread(Weighting::gls), unit = spread(Weighting::unit);
   for (int i = 0; i < kNumObservable; ++i) {
-    double mean = 0.0;
-    for (const auto& q : qs) mean += q[i];
-    mean /= runs;
-    double ss = 0.0;
-    for (const auto& q : qs) ss += (q[i] - mean) * (q[i] - mean);
-    const double sd = std::sqrt(ss / (runs - 1));
-    const double ratio = sd / bound.std_observable[i];
-    // Sampling error of a std over n runs is ~1/sqrt(2n): 3.5 % at 400, 5 % at 200.
-    EXPECT_NEAR(ratio, 1.0, 0.10) << kObservableNames[i] << " std " << sd << " bound "
-                                  << bound.std_observable[i];
+    EXPECT_LT(gls[i], 1.05 * unit[i]) << kObservableNames[i];
+  }
+}
+
+TEST(CramerRao, MonteCarloStdOfLmAttainsTheFlickerBound) {
+  // The acceptance check: with the flicker model the bound matches the Monte Carlo
+  // spread of least squares within 10 % at 300 s and 1 h dwells (sampling error of a std over
+  // n runs ~ 1/sqrt(2n): 3.5 % at 400 runs).
+  for (double dwell : {300.0, 3600.0}) {
+    StaticSimOptions sim;
+    sim.dwell_s = dwell;
+    const int runs = testing::sanitized() ? 150 : 400;
+    LeastSquaresOptions lo;
+    lo.noise = sim.noise;
+    MonteCarloSource src;
+    src.scenario = sim;
+    MonteCarloOptions mo;
+    mo.runs = runs;
+    mo.seed = 2024;
+    const Coefficients preset = sim.truth;
+    const MonteCarloResult mc = run_monte_carlo(
+        src,
+        [&](const StaticPositions& d, std::uint64_t) {
+          const LeastSquaresResult r = recalibrate_least_squares(d, preset, lo);
+          RunOutput out;
+          out.estimate = r.coefficients;
+          return out;
+        },
+        mo);
+    StaticSimOptions clean_sim = sim;
+    clean_sim.noise = GyroNoiseOptions::none();
+    const StaticPositions clean = simulate_static(clean_sim).positions;
+    const CramerRaoBound bound = cramer_rao_bound(clean, sim.truth, lo.noise);
+    std::vector<ObservableVector> qs;
+    for (const auto& r : mc.runs) qs.push_back(observable_part(r.estimate));
+    const double tolerance = testing::sanitized() ? 0.2 : 0.1;
+    for (int i = 0; i < kNumObservable; ++i) {
+      double mean = 0.0;
+      for (const auto& q : qs) mean += q[i];
+      mean /= runs;
+      double ss = 0.0;
+      for (const auto& q : qs) ss += (q[i] - mean) * (q[i] - mean);
+      const double sd = std::sqrt(ss / (runs - 1));
+      EXPECT_NEAR(sd / bound.std_observable[i], 1.0, tolerance)
+          << dwell << " s " << kObservableNames[i] << " std " << sd << " bound "
+          << bound.std_observable[i];
+    }
   }
 }
 

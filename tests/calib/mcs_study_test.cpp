@@ -29,11 +29,11 @@ TEST(FastIndicator, MatchesTheTemplatedDefinition) {
   }
 }
 
-TEST(McsStudy, SmallStudyHasEveryPartAndLmAtTheBound) {
+TEST(McsStudy, SmallStudyHasEveryPartAndComparesMethodsOnTheSameData) {
   McsStudyOptions o;
   o.methods = {"nafsa", "lm", "turntable"};
-  o.runs = 40;  // cheap even under the sanitizers (~1 s); fewer would make the ratio check loose
-  o.three_phase.max_cycles = 1;
+  o.runs = 12;
+  o.estimators.three_phase.max_cycles = 1;
   o.trace_methods = {"nafsa", "safsa"};
   const McsStudyResult r = run_mcs_study(o);
   ASSERT_EQ(r.methods.size(), 3u);
@@ -41,18 +41,59 @@ TEST(McsStudy, SmallStudyHasEveryPartAndLmAtTheBound) {
   EXPECT_EQ(r.traces.size(), 2u);
   EXPECT_FALSE(r.traces[0].log.empty());
   for (const auto& m : r.methods) EXPECT_EQ(static_cast<int>(m.mc.runs.size()), o.runs);
-  // LM: observable std near the bound (loose at 40 runs: sampling error ~11 %).
-  const McsMethodResult& lm = r.methods[1];
-  for (int i = 0; i < kNumObservable; ++i) {
-    const double ratio = lm.observable.std[i] / r.crlb.std_observable[i];
-    EXPECT_GT(ratio, 0.6) << kObservableNames[i];
-    EXPECT_LT(ratio, 1.5) << kObservableNames[i];
+  // The truth is drawn from the prior, not the preset (the box is not centred on it), and it
+  // is reproducible from the seed.
+  EXPECT_EQ(r.truth_mode, TruthMode::prior);
+  EXPECT_NE(r.truth, r.preset);
+  EXPECT_EQ(r.truth, o.resolved_truth());
+  for (int i = 0; i < kNumCoefficients; ++i) {
+    const double h =
+        box_half_widths(r.preset, BoxKind::prior, r.prior)[static_cast<std::size_t>(i)];
+    EXPECT_LE(std::abs(r.truth[i] - r.preset[i]), h + 1e-12 * std::abs(r.preset[i]));
   }
-  // Same noise realisations for every method: run 0 differs between methods, but the data do
-  // not (pairwise comparison) - checked through the deterministic data of run 0.
+  // Every method saw the same realisation in run k: LM's estimate of run k is what LM gives on
+  // monte_carlo_data(k), computed independently here; and the realisations differ.
   MonteCarloSource src;
-  src.scenario = o.scenario;
-  EXPECT_EQ(monte_carlo_data(src, o.seed, 0).N, monte_carlo_data(src, o.seed, 0).N);
+  src.scenario = r.scenario;
+  LeastSquaresOptions lo;
+  lo.noise = r.scenario.noise;
+  for (int k : {0, 5, 11}) {
+    const StaticPositions d = monte_carlo_data(src, o.seed, k);
+    const LeastSquaresResult lm = recalibrate_least_squares(d, r.preset, lo);
+    EXPECT_EQ(lm.coefficients, r.methods[1].mc.runs[static_cast<std::size_t>(k)].estimate) << k;
+  }
+  EXPECT_NE(monte_carlo_data(src, o.seed, 0).N, monte_carlo_data(src, o.seed, 1).N);
+  // RMSE is against the truth: at least the std.
+  for (int i = 0; i < kNumCoefficients; ++i) {
+    const auto u = static_cast<std::size_t>(i);
+    EXPECT_GE(r.methods[1].mc.stats.rmse[u], 0.9 * r.methods[1].mc.stats.std[u]);
+  }
+}
+
+TEST(McsStudy, PaperSetUpPutsTheTruthAtThePreset) {
+  McsStudyOptions o;
+  o.methods = {"lm"};
+  o.runs = 3;
+  o.truth_mode = TruthMode::preset;
+  o.trace_methods.clear();
+  EXPECT_EQ(run_mcs_study(o).truth, o.preset);
+}
+
+TEST(McsStudy, SwarmsHeldByAPaperBoxAreFlagged) {
+  // A drifted truth and the paper's tiny boxes on the last misalignments and wzo: the swarm
+  // ends on the box edge in (nearly) every run, and the study says so.
+  McsStudyOptions o;
+  o.methods = {"nafsa"};
+  o.runs = 4;
+  o.estimators.three_phase.box = BoxKind::paper;
+  o.estimators.three_phase.max_cycles = 1;
+  o.trace_methods.clear();
+  o.truth_mode = TruthMode::given;
+  o.truth = o.preset;
+  o.truth[wzo] += 0.002;  // 20 x the paper's +-1e-4 deg/h box
+  const McsStudyResult r = run_mcs_study(o);
+  EXPECT_GE(r.methods[0].mc.stats.at_bound_fraction[wzo], 0.5);  // measured 3 of 4 runs
+  EXPECT_GT(r.methods[0].mc.stats.rmse[wzo], 0.0015);
 }
 
 TEST(McsStudy, ScenarioJson) {
@@ -66,9 +107,9 @@ TEST(McsStudy, ScenarioJson) {
   EXPECT_EQ(o.scenario.dwell_s, 120.0);
   EXPECT_EQ(o.scenario.attitudes.size(), 12u);
   EXPECT_EQ(o.runs, 7);
-  EXPECT_EQ(o.three_phase.indicator, IndicatorKind::rms);
-  EXPECT_EQ(o.three_phase.mode, PhaseMode::joint);
-  EXPECT_EQ(o.scenario.noise.arw_deg_rth, 0.001);
+  EXPECT_EQ(o.estimators.three_phase.indicator, IndicatorKind::rms);
+  EXPECT_EQ(o.estimators.three_phase.mode, PhaseMode::joint);
+  EXPECT_NEAR(o.scenario.noise.arw_deg_rth(), 0.001, 1e-15);
   EXPECT_EQ(o.methods, std::vector<std::string>{"lm"});
   EXPECT_THROW(mcs_options_from_json(nlohmann::json::parse(R"({"latitude": 3})"), "s"), InputError);
   EXPECT_THROW(mcs_options_from_json(nlohmann::json::parse(R"({"noise": {"arw": 1}})"), "s"),

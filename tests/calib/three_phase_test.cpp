@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include <gtest/gtest.h>
 
 #include "calib_test_util.hpp"
+#include "fogcal/calib/estimator.hpp"
 #include "fogcal/calib/gauge.hpp"
 #include "fogcal/calib/mcs_study.hpp"
 #include "fogcal/calib/monte_carlo.hpp"
@@ -15,20 +17,22 @@
 namespace fogcal::calib {
 namespace {
 
-// A truth inside the paper's boxes (preset +- Table 1 Visual): 30 % of each half-width, with
-// alternating signs, antisymmetric parts equal to the preset's (so q determines all 12).
+// The paper's Table 1 box half-widths around its preset.
+std::array<double, kNumCoefficients> paper_half_widths() {
+  return box_half_widths(Coefficients::paper_preset(), BoxKind::paper, Prior{});
+}
+
+// A truth inside the paper's boxes: K and w0 moved by 30 % of their half-widths with
+// alternating signs; each misalignment pair (ij, ji) moved by 30 % of its half-widths with the
+// same sign, so that every observable sum Egij + Egji is 30 % of its box away from the preset.
 Coefficients in_box_truth() {
-  const Coefficients preset = Coefficients::paper_preset();
-  Coefficients t = preset;
-  const Category cats[3] = {Category::scale_factor, Category::bias, Category::misalignment};
+  const auto h = paper_half_widths();
+  Coefficients t = Coefficients::paper_preset();
   double sign = 1.0;
-  for (int c = 0; c < 3; ++c) {
-    int n = 0;
-    const auto idx = category_indices(cats[c], &n);
-    const PhaseSettings s = paper_phase_settings(cats[c]);
-    for (int i = 0; i < n; ++i) {
-      t[idx[static_cast<std::size_t>(i)]] += 0.3 * sign * s.visual[i];
-      sign = -sign;
+  for (int i = 0; i < 6; ++i, sign = -sign) t[i] += 0.3 * sign * h[static_cast<std::size_t>(i)];
+  for (int pair = 0; pair < 3; ++pair, sign = -sign) {
+    for (int e : kMisalignmentPairs[static_cast<std::size_t>(pair)]) {
+      t[e] += 0.3 * sign * h[static_cast<std::size_t>(e)];
     }
   }
   return t;
@@ -101,13 +105,11 @@ TEST_P(ThreePhaseMethods, NoiseFreeRecoversObservableCombinations) {
     // optimiser version, the rest 10x to 1e4x; with 3 cycles NAFSA's Kgz is only ~2x better).
     EXPECT_LT(med[i], 0.25 * std::abs(q0[i] - qt[i])) << GetParam() << " " << kObservableNames[i];
   }
-  // Misalignment sums: within half the sum box. NAFSA with the paper's CF ~ U(0,1) contracts
-  // Visual by ~e per iteration and settles early; later cycles restart in the preset box and
-  // rarely improve.
-  const Eigen::VectorXd ve = paper_phase_settings(Category::misalignment).visual;
-  const double half[3] = {ve[0] + ve[2], ve[1] + ve[4], ve[3] + ve[5]};
+  // Misalignment sums: the median run is clearly closer to the truth than the preset
+  // (returning the preset fails this; measured: SAFSA's Egyz+Egzy, the weakest, 0.59 of the
+  // preset's error). The swarms settle early, so the sums are not recovered tightly.
   for (int i = 6; i < 9; ++i) {
-    EXPECT_LT(med[i], 0.5 * half[i - 6]) << GetParam() << " " << kObservableNames[i];
+    EXPECT_LT(med[i], 0.7 * std::abs(q0[i] - qt[i])) << GetParam() << " " << kObservableNames[i];
   }
 }
 
@@ -132,10 +134,29 @@ TEST(ThreePhase, SigmaLeavesTheCommonScaleToTheBox) {
   o.indicator = IndicatorKind::sigma;
   o.max_cycles = 5;
   const ThreePhaseResult r = recalibrate_three_phase(data, Coefficients::paper_preset(), o);
+  double ratio_error = 0.0;
   for (int i = 1; i < 3; ++i) {
-    EXPECT_NEAR(r.coefficients[Kgx + i] / r.coefficients[Kgx], truth[Kgx + i] / truth[Kgx], 2e-6);
+    const double e = std::abs(
+        r.coefficients[Kgx + i] / r.coefficients[Kgx] / (truth[Kgx + i] / truth[Kgx]) - 1.0);
+    EXPECT_LT(e, 2e-6) << i;
+    ratio_error = std::max(ratio_error, e);
   }
   EXPECT_LT(r.indicator_value, 1e-3 * r.indicator_preset);
+  // The common scale: with sigma it is off by far more than the ratios; rms, on the same data
+  // and seed, pins it.
+  auto common_scale_error = [&](const Coefficients& c) {
+    double s = 0.0;
+    for (int i = 0; i < 3; ++i) s += c[Kgx + i] / truth[Kgx + i];
+    return std::abs(s / 3.0 - 1.0);
+  };
+  o.indicator = IndicatorKind::rms;
+  const ThreePhaseResult rr = recalibrate_three_phase(data, Coefficients::paper_preset(), o);
+  const double sigma_scale = common_scale_error(r.coefficients);
+  const double rms_scale = common_scale_error(rr.coefficients);
+  std::printf("common scale error: sigma %.3g, rms %.3g; ratio error %.3g\n", sigma_scale,
+              rms_scale, ratio_error);
+  EXPECT_GT(sigma_scale, 10.0 * ratio_error);
+  EXPECT_GT(sigma_scale, 10.0 * rms_scale);
 }
 
 TEST(ThreePhase, PhasesLoggedInPaperOrderAndMonotone) {
@@ -205,12 +226,16 @@ TEST(ThreePhase, BadOptions) {
   o.max_cycles = 0;
   EXPECT_THROW(recalibrate_three_phase(data, p, o), OptionError);
   o = {};
-  o.phases[2].visual.resize(3);
+  o.phases[2].fish = 1;
   EXPECT_THROW(recalibrate_three_phase(data, p, o), OptionError);
   o = {};
-  o.phases[0].visual[1] = -1.0;
+  o.nafsa.cf_min = 0.9;
+  o.nafsa.cf_max = 0.5;
   EXPECT_THROW(recalibrate_three_phase(data, p, o), OptionError);
-  EXPECT_THROW(parse_phase_mode("both"), OptionError);
+  o = {};
+  o.prior.scale_factor_ppm = -1.0;
+  EXPECT_THROW(recalibrate_three_phase(data, p, o), OptionError);
+  EXPECT_THROW(parse_enum(kPhaseModeNames, "both", "phases"), OptionError);
   StaticPositions bad = data;
   bad.N(3, 1) = std::nan("");
   EXPECT_THROW(recalibrate_three_phase(bad, p, ThreePhaseOptions{}), InputError);
@@ -219,9 +244,9 @@ TEST(ThreePhase, BadOptions) {
 TEST(MonteCarlo, ThreadCountDoesNotChangeResults) {
   MonteCarloSource src;
   src.scenario = StaticSimOptions{};
-  ThreePhaseOptions tp;
-  tp.max_cycles = 1;
-  const Estimator est = make_estimator("nafsa", Coefficients::paper_preset(), tp, {});
+  EstimatorSettings st;
+  st.three_phase.max_cycles = 1;
+  const Estimator est = make_estimator("nafsa", Coefficients::paper_preset(), st);
   MonteCarloOptions mo;
   mo.runs = testing::sanitized() ? 3 : 6;
   mo.seed = 7;

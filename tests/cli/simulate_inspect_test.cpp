@@ -17,7 +17,8 @@ TEST(CliSimulateStatic, WritesPositionsAndRefusesToOverwrite) {
   auto r = run_cli("simulate static --seed 3 --out " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::string first = slurp(out);
-  EXPECT_EQ(first.rfind("position,dwell_s,Ngx,Ngy,Ngz,roll_deg,pitch_deg,yaw_deg\n", 0), 0u);
+  EXPECT_EQ(first.rfind("position,start_s,dwell_s,Ngx,Ngy,Ngz,roll_deg,pitch_deg,yaw_deg\n", 0),
+            0u);
   r = run_cli("simulate static --seed 4 --out " + out.string());
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.output.find("--force"), std::string::npos) << r.output;

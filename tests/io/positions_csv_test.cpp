@@ -85,7 +85,7 @@ TEST(StaticData, DetectsKinds) {
             StaticDataKind::positions_csv);
   EXPECT_EQ(detect_static_data_kind(write_scratch("k2.csv", "t,Ngx,Ngy,Ngz\n")),
             StaticDataKind::samples_csv);
-  EXPECT_EQ(detect_static_data_kind(write_scratch("k3.imu", "% x\n")), StaticDataKind::psins_imu);
+  EXPECT_EQ(detect_static_data_kind(write_scratch("k3.imu", "% x\n")), StaticDataKind::imu_log);
   EXPECT_THROW(detect_static_data_kind(write_scratch("k4.csv", "a,b\n")), InputError);
 }
 

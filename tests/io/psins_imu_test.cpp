@@ -65,7 +65,7 @@ TEST(PsinsImu, BadInputs) {
 
 TEST(PsinsImu, SingleAttitudeLogIsNotMultiPosition) {
   // The RLG log is quasi-static at one attitude: its segments cannot determine coefficients.
-  const StaticPositions p = load_static_data(kLog);
+  const StaticPositions p = load_static_data(kLog).positions;
   EXPECT_GE(p.size(), 9);
   EXPECT_LT(p.quadric_rank(), 9);
   EXPECT_THROW(p.check_determinable(kLog), InputError);

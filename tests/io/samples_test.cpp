@@ -100,7 +100,7 @@ TEST(StaticData, SamplesCsvBecomesPositions) {
   const StaticSimResult r = simulate_static(o);
   const auto path = testing::scratch_dir("io") / "labelled.csv";
   write_samples_csv(path, *r.samples, true);
-  const StaticPositions p = load_static_data(path);
+  const StaticPositions p = load_static_data(path).positions;
   EXPECT_EQ(p.size(), 24);
   EXPECT_EQ(p.labels[3], "P04");
   EXPECT_NEAR(p.dwell_s[0], 20.0, 1e-6);

@@ -45,7 +45,7 @@ TEST(Coefficients, JsonRoundTripIsExact) {
 }
 
 TEST(Coefficients, JsonErrorsNameTheField) {
-  nlohmann::json j = to_json(Coefficients::paper_preset());
+  nlohmann::json j = Coefficients::paper_preset();
   j.erase("Egzx");
   try {
     coefficients_from_json(j, "x.json");
@@ -53,13 +53,13 @@ TEST(Coefficients, JsonErrorsNameTheField) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("Egzx"), std::string::npos);
   }
-  j = to_json(Coefficients::paper_preset());
+  j = Coefficients::paper_preset();
   j["Kgq"] = 1.0;
   EXPECT_THROW(coefficients_from_json(j, "x.json"), InputError);
-  j = to_json(Coefficients::paper_preset());
+  j = Coefficients::paper_preset();
   j["Kgx"] = -3.0;
   EXPECT_THROW(coefficients_from_json(j, "x.json"), InputError);
-  j = to_json(Coefficients::paper_preset());
+  j = Coefficients::paper_preset();
   j["wxo"] = "abc";
   EXPECT_THROW(coefficients_from_json(j, "x.json"), InputError);
   EXPECT_THROW(read_coefficients(temp_dir() / "missing.json"), InputError);

@@ -70,9 +70,9 @@ TEST(Indicator, SigmaDefectScaleRunsOff) {
 }
 
 TEST(Indicator, ParseKinds) {
-  EXPECT_EQ(parse_indicator("sigma"), IndicatorKind::sigma);
-  EXPECT_EQ(parse_indicator("rms"), IndicatorKind::rms);
-  EXPECT_THROW(parse_indicator("mse"), OptionError);
+  EXPECT_EQ(parse_enum(kIndicatorNames, "sigma", "indicator"), IndicatorKind::sigma);
+  EXPECT_EQ(parse_enum(kIndicatorNames, "rms", "indicator"), IndicatorKind::rms);
+  EXPECT_THROW(parse_enum(kIndicatorNames, "mse", "indicator"), OptionError);
 }
 
 TEST(StaticPositions, QuadricRankDetectsUndeterminedSets) {

@@ -183,9 +183,10 @@ TEST(SimulateThenNavigate, LakeRunAtTheNoiseLevelWithTheTrueCoefficients) {
   const ImuSimResult sim = simulate_imu(spec, so);
   const auto rs = navigate_each(sim.imu, {so.now, stale}, o, &sim.gnss);
   // Noise level: the alignment's heading error is the east bias of the moment (bias
-  // instability 0.005 deg/h / (w_ie cos L) ~ 0.02 deg), which decorrelates after alignment and
-  // then acts like an east gyro bias: R psi w_ie cos L t ~ 1 km after 1.2 h.
-  EXPECT_LT(rs[0].errors.final_m, 1500.0) << rs[0].summary();
+  // instability 0.005 deg/h / (w_ie cos L) ~ 0.02 deg), and the flicker bias wanders on after
+  // the alignment by ~B: R psi w_ie cos L t and R dB t are each ~1 km after 1.2 h (measured
+  // 2.25 km for this seed; the single Gauss-Markov bias of fogcal 0.1 gave ~1 km).
+  EXPECT_LT(rs[0].errors.final_m, 3500.0) << rs[0].summary();
   // Errors superpose: the stale set adds what it added without noise.
   const double dn = rs[1].errors.final_north_m - rs[0].errors.final_north_m;
   const double de = rs[1].errors.final_east_m - rs[0].errors.final_east_m;

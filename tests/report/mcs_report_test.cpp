@@ -12,7 +12,7 @@ TEST(McsReport, JsonTableAndFiguresHaveEveryPart) {
   calib::McsStudyOptions o;
   o.methods = {"nafsa", "lm", "turntable"};
   o.runs = 6;
-  o.three_phase.max_cycles = 1;
+  o.estimators.three_phase.max_cycles = 1;
   o.trace_methods = {"nafsa", "safsa"};
   const calib::McsStudyResult r = calib::run_mcs_study(o);
 

@@ -70,6 +70,20 @@ Coefficients coefficients_from_observable(const ObservableVector& q, const Gauge
 /// The constant 12 x 9 matrix dp/dq of the map above.
 Eigen::Matrix<double, kNumCoefficients, kNumObservable> observable_jacobian();
 
+/// The covariance of q and the per-coefficient standard deviations in the gauge (the
+/// misalignments Egij = (s_ij + a_ij)/2 with a held: std(s_ij)/2).
+struct GaugeCovariance {
+  Eigen::Matrix<double, kNumObservable, kNumObservable> covariance;  ///< of q, q's units
+  ObservableVector std_observable;
+  std::array<double, kNumCoefficients> std_coefficients{};
+};
+
+/// (J^T J)^-1 of a whitened Jacobian J = L^-1 dr/dq (M x 9) through an SVD of its
+/// column-equilibrated form (q mixes units of ~645 and ~1e-4). InputError naming `what` when a
+/// combination has no influence or the information is singular (relative singular value
+/// below 1e-9).
+GaugeCovariance gauge_covariance(const Eigen::MatrixXd& whitened_jacobian, std::string_view what);
+
 /// The 12 x 3 matrix whose columns are the unit antisymmetric directions (e_ij - e_ji)/sqrt(2).
 Eigen::Matrix<double, kNumCoefficients, kNumGauge> antisymmetric_directions();
 

@@ -41,6 +41,7 @@ struct RunOutput {
   double indicator = 0.0;        ///< final indicator (or cost), NaN when not applicable
   std::int64_t evaluations = 0;  ///< objective / residual evaluations
   int iterations = 0;            ///< cycles or LM steps
+  std::array<bool, kNumCoefficients> at_bound{};  ///< swarms: held by the search box
 };
 
 /// An estimator: data of the run and its seed -> estimate. Must be thread-safe (it is called
@@ -58,9 +59,10 @@ struct MonteCarloOptions {
 
 struct CoefficientStats {
   std::array<double, kNumCoefficients> mean{};
-  std::array<double, kNumCoefficients> std{};             ///< sample std (n - 1)
-  std::array<double, kNumCoefficients> rmse{};            ///< against the truth; NaN without one
-  std::array<double, kNumCoefficients> relative_error{};  ///< |mean - truth| / |truth|
+  std::array<double, kNumCoefficients> std{};                ///< sample std (n - 1)
+  std::array<double, kNumCoefficients> rmse{};               ///< against the truth; NaN without one
+  std::array<double, kNumCoefficients> relative_error{};     ///< |mean - truth| / |truth|
+  std::array<double, kNumCoefficients> at_bound_fraction{};  ///< runs held by the box
 };
 
 /// Statistics of a set of estimates (truth optional).

@@ -37,9 +37,14 @@ struct TurntableOptions {
 
 struct TurntableResult {
   Coefficients coefficients;
-  Eigen::Matrix3d A;              ///< K E
-  Eigen::Vector3d n0;             ///< K w0
-  double residual_rms = 0.0;      ///< of N_k - A w_k - n0, output units
+  Eigen::Matrix3d A;          ///< K E
+  Eigen::Vector3d n0;         ///< K w0
+  double residual_rms = 0.0;  ///< of N_k - A w_k - n0, output units
+  /// Covariance of the 12 coefficients (canonical order) from the residual scatter of each
+  /// axis, s_i^2 (H^T H)^-1 per axis and the delta method to K_i = A_ii, Egij = A_ij / A_ii,
+  /// w0_i = n0_i / A_ii (axes independent); NaN when rows <= 4.
+  Eigen::Matrix<double, kNumCoefficients, kNumCoefficients> covariance;
+  std::array<double, kNumCoefficients> std_coefficients{};
   double condition_number = 0.0;  ///< of the equilibrated design
   int rows = 0;
   std::string summary() const;

@@ -31,10 +31,4 @@ constexpr double rads_to_dph(double rads) {
   return rads / kDph;
 }
 
-/// Angle random walk in deg/sqrt(h) to the white-rate noise density in (deg/h)/sqrt(Hz):
-/// 1 deg/sqrt(h) = 60 (deg/h)/sqrt(Hz).
-constexpr double arw_to_density_dph_rthz(double arw_deg_rth) {
-  return 60.0 * arw_deg_rth;
-}
-
 }  // namespace fogcal::units

@@ -1,7 +1,8 @@
 /// @file
 /// Positions CSV (docs/formats.md): header `position,dwell_s,Ngx,Ngy,Ngz`, one row per static
-/// position with the mean output in output units; optional `roll_deg,pitch_deg,yaw_deg` when
-/// the attitude is known (turntable data).
+/// position with the mean output in output units; optional `start_s` (start of the dwell, s:
+/// without it the dwells are taken as back to back in file order) and `roll_deg,pitch_deg,
+/// yaw_deg` when the attitude is known (turntable data).
 #pragma once
 
 #include <filesystem>

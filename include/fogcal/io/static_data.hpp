@@ -1,29 +1,49 @@
 /// @file
 /// Turns any supported input into multi-position static data: a positions CSV is read as is;
-/// a samples CSV or a PSINS .imu log is split into static positions (by its `position` labels
-/// or, without labels, by automatic static-segment detection) and robustly averaged.
-/// PSINS angle increments become rates in deg/h, i.e. output units of 1 per deg/h.
+/// a samples CSV or an IMU log (PSINS text/binary, IMU CSV) is split into static positions (by
+/// its `position` labels or, without labels, by automatic static-segment detection) and
+/// robustly averaged.
+///
+/// Units. The data's outputs are in a declared unit (`unit`): raw `counts` of the FOG model
+/// (K in output units per deg/h, ~645 bit*h/deg for the paper's triad), or a physical rate
+/// deg/h, deg/s or rad/s (K then ~1, 1/3600 or 4.85e-6 per deg/h). Samples that are increments
+/// over their interval (`increments`) are divided by the sample interval first. IMU logs in
+/// physical units become deg/h; PSINS angle increments (rad) are deg/h rates.
 #pragma once
 
 #include <filesystem>
+#include <string>
 
+#include "fogcal/io/imu_log.hpp"
 #include "fogcal/io/samples.hpp"
 #include "fogcal/io/static_segments.hpp"
 #include "fogcal/model/static_positions.hpp"
 
 namespace fogcal {
 
-enum class StaticDataKind { positions_csv, samples_csv, psins_imu };
+enum class StaticDataKind { positions_csv, samples_csv, imu_log };
+
+/// Static data and the unit of their outputs.
+struct StaticData {
+  StaticPositions positions;
+  GyroUnit unit = GyroUnit::counts;
+  std::string source;
+};
 
 struct StaticDataOptions {
   StaticSegmentOptions segments;  ///< detector settings for unlabelled samples
   int min_positions = 9;          ///< fewer positions are refused
+  /// The unit of the gyro outputs of a positions or samples CSV (IMU logs state their own).
+  GyroUnit unit = GyroUnit::counts;
+  /// Samples CSV: each gyro value is the increment over its sample interval, not a rate.
+  bool increments = false;
+  void validate() const;  ///< OptionError naming the field
 };
 
-/// Detects the kind from the extension (.imu) and the CSV header.
+/// Detects the kind from the extension (.imu, .bin) and the first line.
 StaticDataKind detect_static_data_kind(const std::filesystem::path& path);
 
-StaticPositions load_static_data(const std::filesystem::path& path,
-                                 const StaticDataOptions& options = {});
+StaticData load_static_data(const std::filesystem::path& path,
+                            const StaticDataOptions& options = {});
 
 }  // namespace fogcal

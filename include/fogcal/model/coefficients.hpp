@@ -15,7 +15,7 @@
 #include <string_view>
 
 #include <Eigen/Core>
-#include <nlohmann/json_fwd.hpp>
+#include <nlohmann/json.hpp>
 
 namespace fogcal {
 
@@ -63,8 +63,14 @@ struct Coefficients {
   bool operator==(const Coefficients&) const = default;
 };
 
-/// JSON object keyed by the canonical names.
-nlohmann::json to_json(const Coefficients& c);
+/// 12 values in canonical order as a JSON object keyed by the canonical names (estimates,
+/// standard deviations, bounds): the one conversion of coefficient-indexed values to JSON.
+template <typename Json = nlohmann::ordered_json>
+Json coefficient_object(const std::array<double, kNumCoefficients>& v) {
+  Json j = Json::object();
+  for (std::size_t i = 0; i < v.size(); ++i) j[std::string(kCoefficientNames[i])] = v[i];
+  return j;
+}
 /// Reads a JSON object with all 12 canonical names (numbers). `source` names the file/field in
 /// errors; unknown keys are rejected so that typos cannot silently fall back to defaults.
 Coefficients coefficients_from_json(const nlohmann::json& j, std::string_view source);
@@ -74,3 +80,16 @@ Coefficients read_coefficients(const std::filesystem::path& path);
 void write_coefficients(const std::filesystem::path& path, const Coefficients& c, bool force);
 
 }  // namespace fogcal
+
+/// `json j = coefficients;` and `j.get<Coefficients>()` (strict: all 12 names, no others).
+template <>
+struct nlohmann::adl_serializer<fogcal::Coefficients> {
+  template <typename Json>
+  static void to_json(Json& j, const fogcal::Coefficients& c) {
+    j = fogcal::coefficient_object<Json>(c.v);
+  }
+  template <typename Json>
+  static void from_json(const Json& j, fogcal::Coefficients& c) {
+    c = fogcal::coefficients_from_json(nlohmann::json(j), "JSON");
+  }
+};

@@ -16,6 +16,7 @@
 #include <cmath>
 #include <string_view>
 
+#include "fogcal/core/enum_names.hpp"
 #include "fogcal/geo/earth.hpp"
 #include "fogcal/geo/units.hpp"
 #include "fogcal/model/fog_model.hpp"
@@ -24,9 +25,11 @@
 namespace fogcal {
 
 enum class IndicatorKind { sigma, rms };
-std::string_view to_string(IndicatorKind k);
-/// Parses "sigma" | "rms"; OptionError naming `field` otherwise.
-IndicatorKind parse_indicator(std::string_view text, std::string_view field = "indicator");
+inline constexpr EnumTable<IndicatorKind, 2> kIndicatorNames{
+    {{IndicatorKind::sigma, "sigma"}, {IndicatorKind::rms, "rms"}}};
+inline std::string_view to_string(IndicatorKind k) {
+  return enum_name(kIndicatorNames, k);
+}
 
 /// d_k for one position (eq. 13).
 template <typename T, typename S>

@@ -19,14 +19,26 @@ namespace fogcal {
 /// array per axis) so that indicator loops vectorise.
 using OutputMatrix = Eigen::Matrix<double, Eigen::Dynamic, 3>;
 
+/// Invariant (check_consistent): N, dwell_s, start_s, labels (and attitudes when present) have
+/// one entry per position; dwells are positive and do not overlap in time.
 struct StaticPositions {
-  OutputMatrix N;                   ///< mean outputs, output units, row k = position k
-  std::vector<double> dwell_s;      ///< averaging time per position
-  std::vector<std::string> labels;  ///< position labels (CSV `position` column)
+  OutputMatrix N;               ///< mean outputs, output units, row k = position k
+  std::vector<double> dwell_s;  ///< averaging time per position
+  /// Start of each averaged dwell, s from the start of the log. Bias instability correlates
+  /// dwells close in time, so the noise model needs when each dwell was. Data without times
+  /// (a positions CSV without `start_s`) get back-to-back dwells in file order
+  /// (assume_back_to_back).
+  std::vector<double> start_s;
+  std::vector<std::string> labels;                 ///< position labels (CSV `position` column)
   std::optional<std::vector<Attitude>> attitudes;  ///< known attitudes (turntable data)
   std::optional<Geodetic> site;  ///< where the data were taken, when known (latitude at least)
 
   int size() const { return static_cast<int>(N.rows()); }
+  /// InputError naming `source` when the parallel arrays disagree in size, a dwell is not
+  /// positive, or two dwells overlap.
+  void check_consistent(std::string_view source) const;
+  /// Fills start_s with back-to-back dwells in order (start_0 = 0).
+  void assume_back_to_back();
   /// Throws InputError naming `source` unless the positions can determine the 9 observable
   /// coefficient combinations: the compensated outputs must lie on one ellipsoid
   /// |M N - b| = w_ie, a quadric with 10 monomial coefficients (9 up to scale), so the

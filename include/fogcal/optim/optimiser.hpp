@@ -24,6 +24,12 @@ struct MethodOptions {
   std::uint64_t seed = 1;
   /// NAFSA's initial Visual per dimension (absolute units); empty = the box half-width.
   Eigen::VectorXd visual;
+  /// NAFSA's contraction-factor range (the paper's: 1e-6, 0.999999), Visual floor per
+  /// dimension (absolute units; empty = 0, the paper) and attempts of the individual behaviour.
+  double cf_min = 1e-6;
+  double cf_max = 0.999999;
+  Eigen::VectorXd visual_min;
+  int try_number = 3;
   void validate() const;  ///< OptionError naming the field (unknown method, population < 2 ...)
 };
 

@@ -13,9 +13,15 @@
 #include <nlohmann/json.hpp>
 
 #include "fogcal/calib/mcs_study.hpp"
+#include "fogcal/noise/noise_model_file.hpp"
 #include "fogcal/report/figure.hpp"
 
 namespace fogcal::report {
+
+/// The gyro noise model as JSON (per-axis datasheet keys, the bias model, jitter) and as one
+/// line of text.
+nlohmann::ordered_json noise_json(const GyroNoiseOptions& noise);
+std::string noise_text(const GyroNoiseOptions& noise);
 
 /// JSON: truth, preset, crlb, observability, scenario, methods.<name>.{parameters, std, rmse,
 /// relative_error, observable, evaluations_per_run, wall_s}.

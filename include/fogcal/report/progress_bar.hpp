@@ -35,6 +35,7 @@ class ProgressBar {
   /// Text that ends the bar (a newline) when it was shown.
   std::string finish() const { return shown_ ? "\n" : ""; }
   bool shown() const { return shown_; }
+  const std::string& label() const { return label_; }
 
  private:
   std::string label_;

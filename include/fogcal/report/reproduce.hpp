@@ -69,7 +69,8 @@ struct NavExperiment {
 
 struct ReproduceResult {
   ReproduceOptions options;
-  calib::McsStudyResult table3;
+  calib::McsStudyResult table3;          ///< the paper's set-up: truth = preset, Table 1 box
+  calib::McsStudyResult table3_drifted;  ///< the same with a truth drawn from the prior
   Coefficients preset;
   Coefficients now;
   std::vector<CoefficientSet> sets;

@@ -1,29 +1,43 @@
 /// @file
-/// Gyro noise model shared by the static multi-position simulator and the IMU simulator
-/// (navigation.md "Simulation", paper Table 4): angle random walk, bias instability as a
-/// first-order Gauss-Markov process, quantisation of the output, scale-factor jitter and
-/// optional outlier spikes. Rates in deg/h; the noise is added to the true rate before the FOG
-/// error model, except quantisation and spikes, which act on the output.
+/// The gyro noise model shared by the static multi-position simulator, the IMU simulator, the
+/// Cramér-Rao bound and the least-squares weights (noise.md): per axis the IEEE Std 952 terms
+/// of noise/noise_terms.hpp in deg/h (angle random walk, bias instability as flicker noise
+/// whose Allan deviation is flat at 0.664 B, rate random walk, ...), plus what only a FOG
+/// triad's output has: a per-position scale-factor jitter, output quantisation and spikes.
+///
+/// Bias instability is flicker noise by default (a sum of Gauss-Markov processes with
+/// log-spaced correlation times, noise/flicker.hpp): it does not average away with longer
+/// dwells and it correlates neighbouring dwells. The single first-order Gauss-Markov bias of
+/// fogcal 0.1 stays available (`BiasModel::gauss_markov`): its dwell means do average away, as
+/// sqrt(2 tau / T), which is why it is not the default.
+///
+/// The noise is added to the true rate (deg/h) before the FOG model N = K (E w + w0), except
+/// quantisation and spikes, which act on the output.
 #pragma once
 
+#include <array>
 #include <cstdint>
 
-#include "fogcal/core/seed.hpp"
+#include "fogcal/core/enum_names.hpp"
+#include "fogcal/noise/flicker.hpp"
+#include "fogcal/noise/noise_model_file.hpp"
+#include "fogcal/noise/noise_terms.hpp"
 
 namespace fogcal {
 
+enum class BiasModel { flicker, gauss_markov };
+inline constexpr EnumTable<BiasModel, 2> kBiasModelNames{
+    {{BiasModel::flicker, "flicker"}, {BiasModel::gauss_markov, "gauss-markov"}}};
+
 struct GyroNoiseOptions {
-  /// Angle random walk, deg/sqrt(h) (paper Table 4: 0.0005). White rate noise of density
-  /// 60*arw (deg/h)/sqrt(Hz): a mean over T seconds scatters as 60*arw/sqrt(T) deg/h.
-  double arw_deg_rth = 0.0005;
-  /// Bias instability: steady-state standard deviation of the Gauss-Markov bias, deg/h
-  /// (paper Table 4: 0.005).
-  double bias_instability_dph = 0.005;
-  /// Correlation time of the Gauss-Markov bias, s.
-  double bias_corr_s = 100.0;
-  /// Scale-factor jitter, ppm (1-sigma, drawn once per static position; paper: 10 ppm stability).
+  /// Per axis x, y, z, rate unit deg/h. Default: the paper's Table 4 sensor, ARW
+  /// 0.0005 deg/sqrt(h) and bias instability 0.005 deg/h (flicker) on every axis.
+  std::array<noise::NoiseTerms, 3> axes = paper_axes();
+  noise::FlickerBand flicker;  ///< band of the flicker approximation
+  /// Scale-factor jitter, ppm (1-sigma, drawn once per static position; paper: 10 ppm
+  /// stability).
   double sf_jitter_ppm = 10.0;
-  /// Output quantisation step, output units per sample (0 = none).
+  /// Output quantisation step, output units per sample (samples mode; 0 = none).
   double quantisation = 0.0;
   /// Probability that a sample is an outlier spike (samples mode only), and its size, deg/h.
   double spike_probability = 0.0;
@@ -32,22 +46,26 @@ struct GyroNoiseOptions {
   void validate() const;  ///< OptionError naming the field
   /// All noise off (for noise-free tests).
   static GyroNoiseOptions none();
-};
-
-/// First-order Gauss-Markov process with exact discretisation:
-/// b_{k+1} = phi b_k + sqrt(1-phi^2) sigma n_k, phi = exp(-dt/tau).
-class GaussMarkov {
- public:
-  GaussMarkov(double sigma, double tau_s) : sigma_(sigma), tau_s_(tau_s) {}
-  /// Draws the initial state from the stationary distribution.
-  void reset(Rng& rng);
-  double step(double dt_s, Rng& rng);
-  double value() const { return value_; }
+  /// The same datasheet figures on every axis: ARW (deg/sqrt(h)), bias instability (deg/h) as
+  /// flicker or as one Gauss-Markov process of correlation time `bias_corr_s`, rate random walk
+  /// ((deg/h)/sqrt(h)).
+  static GyroNoiseOptions datasheet(double arw_deg_rth, double bias_instability_dph,
+                                    BiasModel model = BiasModel::flicker,
+                                    double bias_corr_s = 100.0, double rrw_dph_rth = 0.0);
+  /// The gyro part of a noise model file (noise/noise_model_file.hpp).
+  static GyroNoiseOptions from_model(const noise::ImuNoiseModel& model);
+  /// The noise model file's form of this model (gyro only).
+  noise::ImuNoiseModel model() const;
+  /// True when every axis has the same terms.
+  bool uniform() const;
+  /// ARW of axis 0, deg/sqrt(h), and bias instability of axis 0, deg/h (flicker B or the
+  /// Gauss-Markov sigma), for one-line descriptions.
+  double arw_deg_rth() const;
+  double bias_instability_dph() const;
+  BiasModel bias_model() const;
 
  private:
-  double sigma_;
-  double tau_s_;
-  double value_ = 0.0;
+  static std::array<noise::NoiseTerms, 3> paper_axes();
 };
 
 }  // namespace fogcal

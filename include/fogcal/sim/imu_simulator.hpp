@@ -2,10 +2,11 @@
 /// IMU simulation along a trajectory (navigation.md "Simulation"): ideal increments from
 /// sim/trajectory.hpp, then the sensor errors:
 ///
-///  gyro   w_k = dtheta_k / T (deg/h) + white noise (ARW: sigma = 60 arw / sqrt(T) deg/h)
-///         + Gauss-Markov bias (gyro_noise.hpp), then N_k = (1 + j) K (E w_k + w0) with the
-///         "now" coefficients (fog_forward, paper eq. 11) and a per-run scale jitter j;
-///         quantisation with the remainder carried to the next sample.
+///  gyro   w_k = dtheta_k / T (deg/h) + the noise of gyro_noise.hpp generated in time
+///         (noise/noise_generator.hpp: white rate noise, flicker bias instability, rate random
+///         walk), then N_k = (1 + j) K (E w_k + w0) with the "now" coefficients (fog_forward,
+///         paper eq. 11) and a per-run scale jitter j; quantisation with the remainder carried
+///         to the next sample.
 ///  accel  f_k = (1 + s) dv_k / T + b + white noise (velocity random walk, ug/sqrt(Hz)).
 ///  GNSS   truth position every interval_s plus white horizontal/vertical noise.
 ///

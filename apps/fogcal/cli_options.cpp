@@ -1,0 +1,59 @@
+#include "cli_options.hpp"
+
+#include "fogcal/core/error.hpp"
+#include "fogcal/noise/noise_model_file.hpp"
+
+namespace fogcal::cli {
+
+int& exit_code() {
+  static int code = 0;
+  return code;
+}
+
+void NoiseFlags::add(CLI::App& app, const std::string& what) {
+  app.add_option("--noise", file,
+                 "Gyro noise model JSON (e.g. written by `fogcal allan --json`) " + what +
+                     "; overrides the datasheet flags below")
+      ->check(CLI::ExistingFile);
+  app.add_option("--arw", arw_deg_rth, "Angle random walk, deg/sqrt(h), " + what)
+      ->capture_default_str();
+  app.add_option("--bias-instability", bias_instability_dph,
+                 "Bias instability B, deg/h (flicker: Allan floor 0.664 B), " + what)
+      ->capture_default_str();
+  add_enum(app, "--bias-model", bias_model, kBiasModelNames,
+           "Bias instability as flicker noise, or as one Gauss-Markov process of --bias-corr");
+  app.add_option("--bias-corr", bias_corr_s,
+                 "Correlation time of the Gauss-Markov bias (--bias-model gauss-markov), s")
+      ->capture_default_str();
+  app.add_option("--rrw", rrw_dph_rth, "Rate random walk, (deg/h)/sqrt(h)")->capture_default_str();
+  app.add_option("--sf-jitter", sf_jitter_ppm, "Scale-factor jitter per position, ppm")
+      ->capture_default_str();
+}
+
+GyroNoiseOptions NoiseFlags::options(const CLI::App& app) const {
+  GyroNoiseOptions n;
+  if (!file.empty()) {
+    for (const char* f : {"--arw", "--bias-instability", "--bias-model", "--bias-corr", "--rrw"}) {
+      if (app.count(f) > 0) {
+        throw_option_error(f, "give either --noise FILE or the datasheet flags, not both");
+      }
+    }
+    n = GyroNoiseOptions::from_model(noise::read_noise_model(file));
+  } else {
+    n = GyroNoiseOptions::datasheet(arw_deg_rth, bias_instability_dph, bias_model, bias_corr_s,
+                                    rrw_dph_rth);
+  }
+  n.sf_jitter_ppm = sf_jitter_ppm;
+  n.validate();
+  return n;
+}
+
+void add_static_data_options(CLI::App& app, StaticDataOptions& o) {
+  add_enum(app, "--gyro-unit", o.unit, kGyroUnitNames,
+           "Unit of the gyro outputs of a positions or samples CSV (counts: raw outputs, K in "
+           "output units per deg/h); IMU logs state their own");
+  app.add_flag("--increments", o.increments,
+               "Samples CSV: each gyro value is the increment over its sample interval");
+}
+
+}  // namespace fogcal::cli
