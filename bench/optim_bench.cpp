@@ -17,6 +17,7 @@
 #include "fogcal/model/fog_model.hpp"
 #include "fogcal/model/indicator.hpp"
 #include "fogcal/optim/optimiser.hpp"
+#include "fogcal/optim/registry.hpp"
 
 namespace {
 
@@ -73,10 +74,11 @@ void BM_Overhead(benchmark::State& state, const std::string& method) {
 }
 
 const bool registered = [] {
-  for (const char* m :
-       {"nafsa", "oafsa", "safsa", "pso", "de", "sade", "cmaes", "abc", "gwo", "xnes"}) {
-    benchmark::RegisterBenchmark((std::string("BM_Overhead/") + m).c_str(), BM_Overhead,
-                                 std::string(m))
+  // every method of the registry that runs on a plain objective (not lm)
+  for (const auto& m : fogcal::optim::optimiser_registry()) {
+    if (m.needs_residuals) continue;
+    const std::string name(m.name);
+    benchmark::RegisterBenchmark(("BM_Overhead/" + name).c_str(), BM_Overhead, name)
         ->Unit(benchmark::kMillisecond);
   }
   return true;

@@ -78,13 +78,6 @@ constexpr Classical kClassical[] = {
 
 }  // namespace
 
-std::vector<std::string> benchmark_function_names() {
-  std::vector<std::string> names;
-  for (const auto& c : kClassical) names.emplace_back(c.name);
-  for (int id = 1; id <= 30; ++id) names.push_back(fmt::format("cec2014-{}", id));
-  return names;
-}
-
 Problem make_benchmark_problem(std::string_view name, int dim, std::uint64_t shift_seed) {
   if (dim < 1) throw_option_error("dim", fmt::format("{} must be at least 1", dim));
   if (name.starts_with("cec2014-")) {
@@ -127,9 +120,10 @@ Problem make_benchmark_problem(std::string_view name, int dim, std::uint64_t shi
     p.known_minimum = 0.0;
     return p;
   }
-  throw_option_error("function", fmt::format("unknown benchmark '{}'; known: sphere, ellipsoid, "
-                                             "rosenbrock, rastrigin, ackley, griewank, cec2014-N",
-                                             name));
+  std::string known;
+  for (const auto& c : kClassical) known += fmt::format("{}, ", c.name);
+  throw_option_error("function",
+                     fmt::format("unknown benchmark '{}'; known: {}cec2014-N", name, known));
 }
 
 }  // namespace fogcal::optim

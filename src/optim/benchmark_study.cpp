@@ -14,6 +14,7 @@
 #include "fogcal/core/seed.hpp"
 #include "fogcal/optim/benchmark_functions.hpp"
 #include "fogcal/optim/optimiser.hpp"
+#include "fogcal/optim/registry.hpp"
 
 namespace fogcal::optim {
 
@@ -21,13 +22,14 @@ void BenchmarkStudyOptions::validate() const {
   if (dim < 1) throw_option_error("dim", fmt::format("{} must be at least 1", dim));
   (void)make_benchmark_problem(function, dim, shift_seed);  // names "function" / "dim"
   if (methods.empty()) throw_option_error("methods", "no method given");
-  const auto known = available_methods();
   for (const auto& m : methods) {
-    if (m == "lm" || std::find(known.begin(), known.end(), m) == known.end()) {
-      throw_option_error("methods", fmt::format("unknown method '{}' (benchmark functions have no "
-                                                "residuals, so lm is not available)",
+    const MethodInfo& info = find_method(m, "methods");
+    if (info.needs_residuals) {
+      throw_option_error("methods", fmt::format("'{}' needs residuals, which benchmark functions "
+                                                "do not have",
                                                 m));
     }
+    require_population(info, population);
   }
   if (runs < 1) throw_option_error("runs", fmt::format("{} must be at least 1", runs));
   if (max_evaluations < 0) throw_option_error("max-evals", "must be >= 0 (0 = 10000 D)");

@@ -9,7 +9,7 @@
 #include <fmt/format.h>
 
 #include "fogcal/core/error.hpp"
-#include "fogcal/optim/detail/run_tracker.hpp"
+#include "optim/detail/run_tracker.hpp"
 
 namespace fogcal::optim {
 

@@ -1,13 +1,15 @@
+// NAFSA (nafsa.hpp): its behaviours, paper eqs. 4-10, and the loop body the swarm driver runs.
 #include "fogcal/optim/nafsa.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <random>
 
 #include <fmt/format.h>
 
 #include "fogcal/core/error.hpp"
-#include "fogcal/optim/detail/random.hpp"
+#include "optim/detail/nafsa_behaviours.hpp"
+#include "optim/detail/random.hpp"
+#include "optim/detail/swarm_driver.hpp"
 
 namespace fogcal::optim {
 
@@ -34,13 +36,13 @@ void NafsaOptions::validate() const {
   stop.validate();
 }
 
-namespace nafsa_behaviours {
+namespace detail::nafsa {
 
 void FishSwarm::update_best() {
   best = static_cast<int>(std::min_element(f.begin(), f.end()) - f.begin());
 }
 
-Context::Context(detail::RunTracker& tracker_, SwarmRng& rng_, int try_number_)
+Context::Context(RunTracker& tracker_, SwarmRng& rng_, int try_number_)
     : tracker(tracker_), rng(rng_), bounds(tracker_.problem().bounds()), try_number(try_number_) {
   trial.resize(bounds.dim());
   u.resize(bounds.dim());
@@ -48,18 +50,8 @@ Context::Context(detail::RunTracker& tracker_, SwarmRng& rng_, int try_number_)
   best_x.resize(bounds.dim());
 }
 
-using detail::uniform;
-
 void initialise(Context& ctx, FishSwarm& s, int n_fish) {
-  const int d = ctx.bounds.dim();
-  s.x.assign(static_cast<std::size_t>(n_fish), Eigen::VectorXd(d));
-  s.f.assign(static_cast<std::size_t>(n_fish), std::numeric_limits<double>::infinity());
-  for (int i = 0; i < n_fish; ++i) {
-    auto& x = s.x[static_cast<std::size_t>(i)];
-    for (int k = 0; k < d; ++k) x[k] = uniform(ctx.rng, ctx.bounds.lower[k], ctx.bounds.upper[k]);
-    ctx.bounds.clip(x);
-    s.f[static_cast<std::size_t>(i)] = ctx.tracker.evaluate(x);
-  }
+  initialise_uniform(ctx.rng, ctx.tracker, n_fish, s.x, s.f);
   s.update_best();
 }
 
@@ -75,7 +67,7 @@ void contraction(Eigen::VectorXd& visual, double cf, const Eigen::VectorXd& visu
 void random_move(Context& ctx, FishSwarm& s, int i) {
   auto& x = s.x[static_cast<std::size_t>(i)];
   // paper eq. 7: a random move within Visual, accepted even if worse.
-  detail::fill_uniform_pm1(ctx.rng, ctx.u);
+  fill_uniform_pm1(ctx.rng, ctx.u);
   x += s.visual.cwiseProduct(ctx.u);
   ctx.bounds.clip(x);
   ++ctx.random_moves;
@@ -88,7 +80,7 @@ void individual(Context& ctx, FishSwarm& s, int i) {
   double& fi = s.f[static_cast<std::size_t>(i)];
   for (int t = 0; t < ctx.try_number; ++t) {
     // paper eq. 6: a trial within Visual of the previous position.
-    detail::fill_uniform_pm1(ctx.rng, ctx.u);
+    fill_uniform_pm1(ctx.rng, ctx.u);
     ctx.trial = x + s.visual.cwiseProduct(ctx.u);
     ctx.bounds.clip(ctx.trial);
     const double fj = ctx.tracker.evaluate(ctx.trial);
@@ -117,7 +109,7 @@ void group(Context& ctx, FishSwarm& s) {
     auto& x = s.x[static_cast<std::size_t>(i)];
     // eq. 8 toward the centre when it is better, else eq. 9 toward the best fish. Not greedy.
     const Eigen::VectorXd& target = fc < s.f[static_cast<std::size_t>(i)] ? ctx.centre : ctx.best_x;
-    detail::fill_uniform01(ctx.rng, ctx.u);
+    fill_uniform01(ctx.rng, ctx.u);
     x += ctx.u.cwiseProduct(target - x);
     ctx.bounds.clip(x);
     s.f[static_cast<std::size_t>(i)] = ctx.tracker.evaluate(x);
@@ -130,46 +122,53 @@ void group(Context& ctx, FishSwarm& s) {
   s.update_best();
 }
 
-}  // namespace nafsa_behaviours
+}  // namespace detail::nafsa
+
+namespace {
+
+/// NAFSA for the swarm driver: initialise, then per iteration one CF (eq. 4), the individual
+/// behaviour of every fish, the group behaviour, and the contraction of Visual (eq. 5).
+class NafsaSwarm {
+ public:
+  NafsaSwarm(detail::SwarmRun& run, const NafsaOptions& options)
+      : options_(options), rng_(run.rng), ctx_(run.tracker, run.rng, options.try_number) {
+    const Problem& problem = run.tracker.problem();
+    fish_.visual =
+        options.visual.size() == problem.dim() ? options.visual : problem.bounds().half_width();
+  }
+
+  void initialise() { detail::nafsa::initialise(ctx_, fish_, options_.fish); }
+
+  void iterate() {
+    namespace b = detail::nafsa;
+    const double cf = b::contraction_factor(rng_, options_.cf_min, options_.cf_max);
+    for (int i = 0; i < fish_.size(); ++i) b::individual(ctx_, fish_, i);
+    b::group(ctx_, fish_);
+    b::contraction(fish_.visual, cf, options_.visual_min);
+  }
+
+  double current_best() const { return detail::min_value(fish_.f); }
+
+ private:
+  const NafsaOptions& options_;
+  detail::SwarmRng& rng_;
+  detail::nafsa::Context ctx_;
+  detail::nafsa::FishSwarm fish_;
+};
+
+}  // namespace
 
 OptimResult nafsa(const Problem& problem, const NafsaOptions& options) {
   options.validate();
-  const int d = problem.dim();
-  if (options.visual.size() != 0 && options.visual.size() != d) {
-    throw_option_error("visual", fmt::format("has {} entries; the problem has {} dimensions",
-                                             options.visual.size(), d));
-  }
-  if (options.visual_min.size() != 0 && options.visual_min.size() != d) {
-    throw_option_error("visual_min", fmt::format("has {} entries; the problem has {} dimensions",
-                                                 options.visual_min.size(), d));
-  }
-  namespace b = nafsa_behaviours;
-  SwarmRng rng(options.seed);
-  detail::RunTracker tracker(problem, options.stop);
-  b::Context ctx(tracker, rng, options.try_number);
-  b::FishSwarm fish;
-  fish.visual = options.visual.size() == d ? options.visual : problem.bounds().half_width();
-  auto current_best = [&fish] {
-    return fish.f.empty() ? std::numeric_limits<double>::infinity()
-                          : *std::min_element(fish.f.begin(), fish.f.end());
-  };
-  bool exhausted = false;
-  try {
-    b::initialise(ctx, fish, options.fish);
-    tracker.log_row(current_best());
-    while (!tracker.should_stop()) {
-      tracker.begin_iteration();
-      const double cf = b::contraction_factor(rng, options.cf_min, options.cf_max);
-      for (int i = 0; i < fish.size(); ++i) b::individual(ctx, fish, i);
-      b::group(ctx, fish);
-      b::contraction(fish.visual, cf, options.visual_min);
-      tracker.log_row(current_best());
+  auto check_size = [d = problem.dim()](std::string_view field, const Eigen::VectorXd& v) {
+    if (v.size() != 0 && v.size() != d) {
+      throw_option_error(field,
+                         fmt::format("has {} entries; the problem has {} dimensions", v.size(), d));
     }
-  } catch (const detail::BudgetExhausted&) {
-    exhausted = true;
-    tracker.log_partial(current_best());
-  }
-  return tracker.finish("nafsa", exhausted);
+  };
+  check_size("visual", options.visual);
+  check_size("visual_min", options.visual_min);
+  return detail::run_swarm<NafsaSwarm>(problem, options, "nafsa");
 }
 
 }  // namespace fogcal::optim

@@ -1,3 +1,5 @@
+// OAFSA (oafsa.hpp): the attenuation schedule (paper eqs. 1-3) and the secondary initialisation
+// on top of SAFSA's behaviours (safsa.cpp), and the loop body the swarm driver runs.
 #include "fogcal/optim/oafsa.hpp"
 
 #include <algorithm>
@@ -6,30 +8,11 @@
 #include <fmt/format.h>
 
 #include "fogcal/core/error.hpp"
-#include "fogcal/core/seed.hpp"
-#include "fogcal/optim/detail/run_tracker.hpp"
-#include "fogcal/optim/safsa.hpp"
+#include "optim/detail/oafsa_behaviours.hpp"
+#include "optim/detail/safsa_behaviours.hpp"
+#include "optim/detail/swarm_driver.hpp"
 
 namespace fogcal::optim {
-
-std::string_view to_string(SecondaryInit m) {
-  switch (m) {
-    case SecondaryInit::off:
-      return "off";
-    case SecondaryInit::automatic:
-      return "auto";
-    case SecondaryInit::at_iteration:
-      return "fixed";
-  }
-  return "unknown";
-}
-
-SecondaryInit parse_secondary_init(std::string_view text, std::string_view field) {
-  if (text == "off") return SecondaryInit::off;
-  if (text == "auto") return SecondaryInit::automatic;
-  if (text == "fixed") return SecondaryInit::at_iteration;
-  throw_option_error(field, fmt::format("'{}' is not one of off, auto, fixed", text));
-}
 
 void OafsaOptions::validate() const {
   if (fish < 2) throw_option_error("fish", fmt::format("{} fish; need at least 2", fish));
@@ -52,7 +35,7 @@ void OafsaOptions::validate() const {
   stop.validate();
 }
 
-namespace oafsa_behaviours {
+namespace detail::oafsa {
 
 double attenuation(double t, int s) {
   return std::exp(-30.0 * std::pow(std::clamp(t, 0.0, 1.0), s));  // paper eq. 1
@@ -62,8 +45,7 @@ double attenuated(double value0, double lambda, double floor) {
   return value0 * lambda + floor;
 }
 
-void secondary_initialisation(safsa_behaviours::Context& ctx, safsa_behaviours::FishSwarm& s,
-                              double visual0) {
+void secondary_initialisation(safsa::Context& ctx, safsa::FishSwarm& s, double visual0) {
   const Eigen::VectorXd centre = ctx.tracker.best_x();  // a copy: evaluate() may update it
   s.x[0] = centre;                                      // the stored best is kept
   s.f[0] = ctx.tracker.best_f();
@@ -78,65 +60,82 @@ void secondary_initialisation(safsa_behaviours::Context& ctx, safsa_behaviours::
   }
 }
 
-}  // namespace oafsa_behaviours
+}  // namespace detail::oafsa
 
-namespace sb = safsa_behaviours;
+namespace {
+
+/// OAFSA for the swarm driver: per iteration, Visual and Step from the schedule (eqs. 1-3) on
+/// the progress since the last (re-)initialisation, then SAFSA's move_all_fish; after the
+/// iteration's log row, the secondary-initialisation trigger.
+class OafsaSwarm {
+ public:
+  OafsaSwarm(detail::SwarmRun& run, const OafsaOptions& options)
+      : options_(options),
+        tracker_(run.tracker),
+        ctx_(run.tracker, run.rng, options.visual0, options.step0, options.crowd_factor,
+             options.try_number),
+        visual0_(options.visual0),
+        step0_(options.step0) {}
+
+  void initialise() {
+    detail::safsa::initialise(ctx_, fish_, options_.fish);
+    stored_best_ = tracker_.best_f();
+  }
+
+  void iterate() {
+    namespace ob = detail::oafsa;
+    const double t = (tracker_.progress() - schedule_start_) / (1.0 - schedule_start_);
+    const double lambda = ob::attenuation(t, options_.attenuation_exponent);
+    ctx_.visual = ob::attenuated(visual0_, lambda, options_.visual_min);
+    ctx_.step = ob::attenuated(step0_, lambda, options_.step_min);
+    detail::safsa::move_all_fish(ctx_, fish_);
+  }
+
+  double current_best() const { return fish_.best_f(); }
+
+  /// Secondary initialisation when the current swarm has not improved on the stored best for
+  /// reinit_patience iterations (automatic) or at reinit_iteration (fixed), budget left.
+  void after_log() {
+    const double current = fish_.best_f();
+    if (current < stored_best_) {
+      stored_best_ = current;
+      non_improving_ = 0;
+    } else {
+      ++non_improving_;
+    }
+    const bool trigger =
+        (options_.secondary_init == SecondaryInit::automatic && reinits_ < options_.max_reinits &&
+         non_improving_ >= options_.reinit_patience) ||
+        (options_.secondary_init == SecondaryInit::at_iteration && reinits_ == 0 &&
+         tracker_.iteration() == options_.reinit_iteration);
+    if (!trigger || !(tracker_.progress() < 1.0)) return;
+    ++reinits_;
+    non_improving_ = 0;
+    visual0_ *= options_.reinit_scale;
+    step0_ *= options_.reinit_scale;
+    schedule_start_ = tracker_.progress();
+    detail::oafsa::secondary_initialisation(ctx_, fish_, visual0_);
+    stored_best_ = tracker_.best_f();
+  }
+
+ private:
+  const OafsaOptions& options_;
+  detail::RunTracker& tracker_;
+  detail::safsa::Context ctx_;
+  detail::safsa::FishSwarm fish_;
+  double visual0_;
+  double step0_;
+  double schedule_start_ = 0.0;  // p0: progress at the last (re-)initialisation
+  double stored_best_ = 0.0;
+  int reinits_ = 0;
+  int non_improving_ = 0;
+};
+
+}  // namespace
 
 OptimResult oafsa(const Problem& problem, const OafsaOptions& options) {
   options.validate();
-  namespace ob = oafsa_behaviours;
-  SwarmRng rng(options.seed);
-  detail::RunTracker tracker(problem, options.stop);
-  sb::Context ctx(tracker, rng, options.visual0, options.step0, options.crowd_factor,
-                  options.try_number);
-  sb::FishSwarm fish;
-  double visual0 = options.visual0;
-  double step0 = options.step0;
-  double schedule_start = 0.0;  // p0: progress at the last (re-)initialisation
-  int reinits = 0;
-  int non_improving = 0;
-  bool exhausted = false;
-  try {
-    sb::initialise(ctx, fish, options.fish);
-    tracker.log_row(fish.best_f());
-    double stored_best = tracker.best_f();
-    while (!tracker.should_stop()) {
-      tracker.begin_iteration();
-      // eqs. 1-3 on the progress since the last (re-)initialisation.
-      const double t = (tracker.progress() - schedule_start) / (1.0 - schedule_start);
-      const double lambda = ob::attenuation(t, options.attenuation_exponent);
-      ctx.visual = ob::attenuated(visual0, lambda, options.visual_min);
-      ctx.step = ob::attenuated(step0, lambda, options.step_min);
-      sb::move_all_fish(ctx, fish);
-      const double current = fish.best_f();
-      tracker.log_row(current);
-
-      if (current < stored_best) {
-        stored_best = current;
-        non_improving = 0;
-      } else {
-        ++non_improving;
-      }
-      const bool trigger =
-          (options.secondary_init == SecondaryInit::automatic && reinits < options.max_reinits &&
-           non_improving >= options.reinit_patience) ||
-          (options.secondary_init == SecondaryInit::at_iteration && reinits == 0 &&
-           tracker.iteration() == options.reinit_iteration);
-      if (trigger && tracker.progress() < 1.0) {
-        ++reinits;
-        non_improving = 0;
-        visual0 *= options.reinit_scale;
-        step0 *= options.reinit_scale;
-        schedule_start = tracker.progress();
-        ob::secondary_initialisation(ctx, fish, visual0);
-        stored_best = tracker.best_f();
-      }
-    }
-  } catch (const detail::BudgetExhausted&) {
-    exhausted = true;
-    tracker.log_partial(fish.best_f());
-  }
-  return tracker.finish("oafsa", exhausted);
+  return detail::run_swarm<OafsaSwarm>(problem, options, "oafsa");
 }
 
 }  // namespace fogcal::optim

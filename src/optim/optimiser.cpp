@@ -1,78 +1,31 @@
 #include "fogcal/optim/optimiser.hpp"
 
-#include <algorithm>
-
-#include <fmt/format.h>
-
-#include "fogcal/core/error.hpp"
-#include "fogcal/optim/levenberg_marquardt.hpp"
-#include "fogcal/optim/nafsa.hpp"
-#include "fogcal/optim/oafsa.hpp"
-#include "fogcal/optim/pagmo_peers.hpp"
-#include "fogcal/optim/safsa.hpp"
+#include "fogcal/optim/registry.hpp"
 
 namespace fogcal::optim {
 
 std::vector<std::string> available_methods() {
-  std::vector<std::string> m{"nafsa", "oafsa", "safsa"};
-  for (auto& a : pagmo_algorithms()) m.push_back(a);
-  m.emplace_back("lm");
-  return m;
+  std::vector<std::string> names;
+  for (const MethodInfo& m : optimiser_registry()) names.emplace_back(m.name);
+  return names;
 }
 
 std::vector<std::string> available_methods(const Problem& problem) {
-  auto m = available_methods();
-  if (!problem.has_residuals()) m.pop_back();
-  return m;
+  std::vector<std::string> names;
+  for (const MethodInfo& m : optimiser_registry()) {
+    if (!m.needs_residuals || problem.has_residuals()) names.emplace_back(m.name);
+  }
+  return names;
 }
 
 void MethodOptions::validate() const {
-  const auto names = available_methods();
-  if (std::find(names.begin(), names.end(), method) == names.end()) {
-    throw_option_error(
-        "method", fmt::format("unknown method '{}'; known: {}", method, fmt::join(names, ", ")));
-  }
-  if (population < 2)
-    throw_option_error("population", fmt::format("{} must be at least 2", population));
+  require_population(find_method(method, "method"), population);
   stop.validate();
 }
 
 OptimResult optimise(const Problem& problem, const MethodOptions& options) {
   options.validate();
-  if (options.method == "nafsa") {
-    NafsaOptions o;
-    o.fish = options.population;
-    o.visual = options.visual;
-    o.stop = options.stop;
-    o.seed = options.seed;
-    return nafsa(problem, o);
-  }
-  if (options.method == "oafsa") {
-    OafsaOptions o;
-    o.fish = options.population;
-    o.stop = options.stop;
-    o.seed = options.seed;
-    return oafsa(problem, o);
-  }
-  if (options.method == "safsa") {
-    SafsaOptions o;
-    o.fish = options.population;
-    o.stop = options.stop;
-    o.seed = options.seed;
-    return safsa(problem, o);
-  }
-  if (options.method == "lm") {
-    LevenbergMarquardtOptions o;
-    o.stop = options.stop;
-    o.seed = options.seed;
-    return levenberg_marquardt(problem, o);
-  }
-  PagmoOptions o;
-  o.algorithm = options.method;
-  o.population = options.population;
-  o.stop = options.stop;
-  o.seed = options.seed;
-  return pagmo_peer(problem, o);
+  return find_method(options.method).run(problem, options);
 }
 
 }  // namespace fogcal::optim

@@ -23,17 +23,12 @@
 #include "fogcal/core/error.hpp"
 #include "fogcal/core/seed.hpp"
 #include "fogcal/optim/benchmark_functions.hpp"
-#include "fogcal/optim/detail/run_tracker.hpp"
+#include "fogcal/optim/registry.hpp"
+#include "optim/detail/run_tracker.hpp"
 
 namespace fogcal::optim {
 
 namespace {
-
-constexpr int min_population(std::string_view a) {
-  if (a == "de" || a == "cmaes" || a == "xnes") return 5;
-  if (a == "sade") return 7;
-  return 2;
-}
 
 /// pagmo abandons evolve when the shared recorder asks to stop (target, stagnation, iterations).
 struct StopRequested {};
@@ -98,18 +93,19 @@ pagmo::algorithm make_algorithm(const std::string& name, unsigned gen, unsigned 
 }  // namespace
 
 std::vector<std::string> pagmo_algorithms() {
-  return {"pso", "de", "sade", "cmaes", "abc", "gwo", "xnes"};
+  std::vector<std::string> names;
+  for (const MethodInfo& m : optimiser_registry()) {
+    if (m.family == MethodFamily::pagmo) names.emplace_back(m.name);
+  }
+  return names;
 }
 
 void PagmoOptions::validate() const {
   const auto names = pagmo_algorithms();
   if (std::find(names.begin(), names.end(), algorithm) == names.end()) {
-    throw_option_error("algorithm", fmt::format("unknown pagmo algorithm '{}'", algorithm));
+    throw_unknown_name("algorithm", algorithm, fmt::format("{}", fmt::join(names, " | ")));
   }
-  if (population < min_population(algorithm)) {
-    throw_option_error("population", fmt::format("{} needs at least {} individuals, got {}",
-                                                 algorithm, min_population(algorithm), population));
-  }
+  require_population(find_method(algorithm, "algorithm"), population);
   stop.validate();
 }
 

@@ -37,11 +37,6 @@ Problem::Problem(Bounds bounds, Objective f, std::string name)
   if (!f_) throw_option_error("objective", "no objective function given");
 }
 
-double Problem::operator()(const Eigen::VectorXd& x) const {
-  ++evaluations_;
-  return f_(x);
-}
-
 void Problem::set_residuals(Residuals r, int count) {
   if (!r) throw_option_error("residuals", "no residual function given");
   if (count < 1) throw_option_error("residual_count", "must be at least 1");
@@ -51,18 +46,8 @@ void Problem::set_residuals(Residuals r, int count) {
 
 void Problem::residuals(const Eigen::VectorXd& x, Eigen::VectorXd& r) const {
   if (!r_) throw_option_error("residuals", fmt::format("problem '{}' has no residual form", name_));
-  ++evaluations_;
   r.resize(residual_count_);
   r_(x, r);
-}
-
-void Problem::evaluate_batch(const Eigen::MatrixXd& X, Eigen::VectorXd& f) const {
-  f.resize(X.cols());
-  Eigen::VectorXd x(X.rows());
-  for (Eigen::Index j = 0; j < X.cols(); ++j) {
-    x = X.col(j);
-    f[j] = (*this)(x);
-  }
 }
 
 void StopCriteria::validate() const {
@@ -74,20 +59,6 @@ void StopCriteria::validate() const {
   if (stagnation_iterations < 0) throw_option_error("stagnation_iterations", "must be >= 0");
   if (!(stagnation_tolerance >= 0.0)) throw_option_error("stagnation_tolerance", "must be >= 0");
   if (std::isnan(target)) throw_option_error("target", "must not be NaN");
-}
-
-std::string_view to_string(StopReason r) {
-  switch (r) {
-    case StopReason::max_evaluations:
-      return "max_evaluations";
-    case StopReason::max_iterations:
-      return "max_iterations";
-    case StopReason::target_reached:
-      return "target_reached";
-    case StopReason::stagnation:
-      return "stagnation";
-  }
-  return "unknown";
 }
 
 std::string OptimResult::summary() const {

@@ -1,14 +1,17 @@
+// SAFSA (safsa.hpp): Li's behaviours prey, swarm, follow and the random move, and the loop body
+// the swarm driver runs. OAFSA (oafsa.cpp) reuses the behaviours.
 #include "fogcal/optim/safsa.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <random>
 #include <utility>
 
 #include <fmt/format.h>
 
 #include "fogcal/core/error.hpp"
-#include "fogcal/optim/detail/random.hpp"
+#include "optim/detail/random.hpp"
+#include "optim/detail/safsa_behaviours.hpp"
+#include "optim/detail/swarm_driver.hpp"
 
 namespace fogcal::optim {
 
@@ -23,18 +26,17 @@ void SafsaOptions::validate() const {
   stop.validate();
 }
 
-namespace safsa_behaviours {
+namespace detail::safsa {
 
 double FishSwarm::best_f() const {
-  return f.empty() ? std::numeric_limits<double>::infinity()
-                   : *std::min_element(f.begin(), f.end());
+  return min_value(f);
 }
 
 int FishSwarm::best_index() const {
   return static_cast<int>(std::min_element(f.begin(), f.end()) - f.begin());
 }
 
-Context::Context(detail::RunTracker& tracker_, SwarmRng& rng_, double visual_, double step_,
+Context::Context(RunTracker& tracker_, SwarmRng& rng_, double visual_, double step_,
                  double crowd_factor_, int try_number_)
     : tracker(tracker_),
       rng(rng_),
@@ -62,20 +64,12 @@ double Context::uniform(double lo, double hi) {
 }
 
 void initialise(Context& ctx, FishSwarm& s, int n_fish) {
-  const int d = ctx.bounds.dim();
-  s.x.assign(static_cast<std::size_t>(n_fish), Eigen::VectorXd(d));
-  s.f.assign(static_cast<std::size_t>(n_fish), std::numeric_limits<double>::infinity());
-  for (int i = 0; i < n_fish; ++i) {
-    auto& x = s.x[static_cast<std::size_t>(i)];
-    for (int k = 0; k < d; ++k) x[k] = ctx.uniform(ctx.bounds.lower[k], ctx.bounds.upper[k]);
-    ctx.bounds.clip(x);
-    s.f[static_cast<std::size_t>(i)] = ctx.tracker.evaluate(x);
-  }
+  initialise_uniform(ctx.rng, ctx.tracker, n_fish, s.x, s.f);
 }
 
 void random_move(Context& ctx, const Eigen::VectorXd& xi, Candidate& out) {
   // Li 2002 free move: anywhere within Visual.
-  detail::fill_uniform_pm1(ctx.rng, ctx.u);
+  fill_uniform_pm1(ctx.rng, ctx.u);
   out.x = xi + ctx.visual * ctx.half_width.cwiseProduct(ctx.u);
   ctx.bounds.clip(out.x);
   out.f = ctx.tracker.evaluate(out.x);
@@ -96,7 +90,7 @@ void step_toward(Context& ctx, const Eigen::VectorXd& xi, const Eigen::VectorXd&
 
 void prey(Context& ctx, const Eigen::VectorXd& xi, double fi, Candidate& out) {
   for (int t = 0; t < ctx.try_number; ++t) {
-    detail::fill_uniform_pm1(ctx.rng, ctx.u);
+    fill_uniform_pm1(ctx.rng, ctx.u);
     ctx.trial = xi + ctx.visual * ctx.half_width.cwiseProduct(ctx.u);
     ctx.bounds.clip(ctx.trial);
     if (ctx.tracker.evaluate(ctx.trial) < fi) {
@@ -194,30 +188,33 @@ void move_all_fish(Context& ctx, FishSwarm& s) {
   }
 }
 
-}  // namespace safsa_behaviours
+}  // namespace detail::safsa
+
+namespace {
+
+/// SAFSA for the swarm driver: initialise, then per iteration every fish moves (move_all_fish).
+class SafsaSwarm {
+ public:
+  SafsaSwarm(detail::SwarmRun& run, const SafsaOptions& options)
+      : n_fish_(options.fish),
+        ctx_(run.tracker, run.rng, options.visual, options.step, options.crowd_factor,
+             options.try_number) {}
+
+  void initialise() { detail::safsa::initialise(ctx_, fish_, n_fish_); }
+  void iterate() { detail::safsa::move_all_fish(ctx_, fish_); }
+  double current_best() const { return fish_.best_f(); }
+
+ private:
+  int n_fish_;
+  detail::safsa::Context ctx_;
+  detail::safsa::FishSwarm fish_;
+};
+
+}  // namespace
 
 OptimResult safsa(const Problem& problem, const SafsaOptions& options) {
   options.validate();
-  namespace b = safsa_behaviours;
-  SwarmRng rng(options.seed);
-  detail::RunTracker tracker(problem, options.stop);
-  b::Context ctx(tracker, rng, options.visual, options.step, options.crowd_factor,
-                 options.try_number);
-  b::FishSwarm fish;
-  bool exhausted = false;
-  try {
-    b::initialise(ctx, fish, options.fish);
-    tracker.log_row(fish.best_f());
-    while (!tracker.should_stop()) {
-      tracker.begin_iteration();
-      b::move_all_fish(ctx, fish);
-      tracker.log_row(fish.best_f());
-    }
-  } catch (const detail::BudgetExhausted&) {
-    exhausted = true;
-    tracker.log_partial(fish.best_f());
-  }
-  return tracker.finish("safsa", exhausted);
+  return detail::run_swarm<SafsaSwarm>(problem, options, "safsa");
 }
 
 }  // namespace fogcal::optim

@@ -1,20 +1,28 @@
 // Convergence on the sphere to 1e-8 within a stated budget, for each method that should get
-// there (SAFSA's fixed Step, 0.2 of the half-width = 20 here, cannot: it is checked to get
-// within ~Step / 4 of the optimum only; NAFSA with the paper's CF range stalls too often, see
-// below; ABC and GWO are not
+// there (NAFSA with the paper's CF range stalls too often, see below; ABC and GWO are not
 // expected to reach 1e-8 on these budgets either). The sphere's optimum is shifted off the box
 // centre (shift seed 7).
 //
-// NAFSA with the paper's CF ~ U(1e-6, 0.999999) shrinks Visual by ~e per iteration and stalls
-// early beyond D = 3 (measured: errors 17-540 at D = 6 after 20000 evaluations); with
-// CF in [0.8, 0.95] it reaches 1e-8 at D = 6 in ~13000 evaluations.
+// SAFSA's fixed Step (0.2 of the half-width) cannot reach 1e-8; it is judged against pure random
+// search with the same evaluation budget instead, on 10-D functions where random search is poor.
+// Measured (median over seeds 1-5, 20000 evaluations, 30 fish): shifted sphere SAFSA 1.6e3 vs
+// random 3.6e3, shifted Griewank 17 vs 34. Broken SAFSAs lose to random search there: a step away
+// from the target (sphere 5.4e3, Griewank 49), prey accepting worse trials (7.9e3, 61), taking
+// the worse of the swarm/follow candidates (1.4e4, 94), fish that never move (8.9e3, 81). Fish
+// that see no neighbours (prey only) still beat it; the behaviour tests (safsa_test.cpp) catch
+// that. On the 3-D sphere random search gets within 10 and most of these mutants beat it.
 #include <algorithm>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
 #include "fogcal/optim/benchmark_functions.hpp"
 #include "fogcal/optim/nafsa.hpp"
 #include "fogcal/optim/optimiser.hpp"
+#include "optim/detail/random.hpp"
 #include "test_support.hpp"
 
 namespace fogcal::optim {
@@ -64,15 +72,58 @@ TEST_P(SphereConvergence, ReachesTheTarget) {
 
 std::vector<Case> cases() {
   return {
-      {"nafsa", 3, 20000, 1.0}, {"oafsa", 3, 40000, 1e-8}, {"safsa", 3, 20000, 25.0},
-      {"pso", 6, 40000, 1e-8},  {"de", 6, 30000, 1e-8},    {"sade", 6, 30000, 1e-8},
-      {"cmaes", 6, 6000, 1e-8}, {"xnes", 6, 15000, 1e-8},  {"abc", 6, 30000, 1e-2},
-      {"gwo", 6, 20000, 1e-2},
+      {"nafsa", 3, 20000, 1.0}, {"oafsa", 3, 40000, 1e-8}, {"pso", 6, 40000, 1e-8},
+      {"de", 6, 30000, 1e-8},   {"sade", 6, 30000, 1e-8},  {"cmaes", 6, 6000, 1e-8},
+      {"xnes", 6, 15000, 1e-8}, {"abc", 6, 30000, 1e-2},   {"gwo", 6, 20000, 1e-2},
   };
 }
 
 INSTANTIATE_TEST_SUITE_P(Methods, SphereConvergence, ::testing::ValuesIn(cases()),
                          [](const auto& info) { return info.param.method; });
+
+/// Best error of `budget` points drawn uniformly in the box.
+double random_search_error(const Problem& p, std::int64_t budget, std::uint64_t seed) {
+  detail::SwarmRng rng(seed);
+  Eigen::VectorXd x(p.dim());
+  double best = std::numeric_limits<double>::infinity();
+  for (std::int64_t n = 0; n < budget; ++n) {
+    for (int k = 0; k < p.dim(); ++k) {
+      x[k] = detail::uniform(rng, p.bounds().lower[k], p.bounds().upper[k]);
+    }
+    best = std::min(best, p(x));
+  }
+  return best - p.known_minimum;
+}
+
+double median(std::vector<double> v) {
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+class SafsaVersusRandomSearch : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(SafsaVersusRandomSearch, MedianErrorBeatsRandomSearchWithTheSameBudget) {
+  const Problem p = make_benchmark_problem(GetParam(), 10, 7);  // shifted optimum
+  const std::int64_t budget = 20000;
+  std::vector<double> safsa_error, random_error;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    MethodOptions o;
+    o.method = "safsa";
+    o.population = 30;
+    o.stop = StopCriteria{};
+    o.stop.max_evaluations = budget;
+    o.seed = seed;
+    const OptimResult r = optimise(p, o);
+    ASSERT_EQ(r.evaluations, budget);
+    safsa_error.push_back(r.best_f - p.known_minimum);
+    random_error.push_back(random_search_error(p, budget, seed));
+  }
+  EXPECT_LT(median(safsa_error), median(random_error));
+}
+
+INSTANTIATE_TEST_SUITE_P(Functions, SafsaVersusRandomSearch,
+                         ::testing::Values("sphere", "griewank"),
+                         [](const auto& info) { return info.param; });
 
 TEST(NafsaConvergence, SlowerContractionReachesTheTargetAtD6) {
   Problem p = make_benchmark_problem("sphere", 6, 7);

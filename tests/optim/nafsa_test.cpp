@@ -1,20 +1,36 @@
 // NAFSA behaviours (paper eqs. 4-10) tested directly.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "fogcal/optim/nafsa.hpp"
+#include "optim/detail/nafsa_behaviours.hpp"
+#include "optim/detail/random.hpp"
+#include "optim/detail/run_tracker.hpp"
 #include "test_support.hpp"
 
 namespace fogcal::optim {
 namespace {
 
-namespace nb = nafsa_behaviours;
+namespace nb = detail::nafsa;
+using detail::SwarmRng;
 
 using test::sphere;
 using test::unlimited;
+
+/// The behaviours' state on `p` (unlimited budget, try_number 3): tracker, engine, context and
+/// a swarm.
+struct Bench {
+  Bench(const Problem& p, std::uint64_t seed)
+      : tracker(p, unlimited()), rng(seed), ctx(tracker, rng, 3) {}
+  detail::RunTracker tracker;
+  SwarmRng rng;
+  nb::Context ctx;
+  nb::FishSwarm s;
+};
 
 TEST(NafsaBehaviours, ContractionFactorWithinRange) {
   SwarmRng rng(3);
@@ -56,10 +72,8 @@ TEST(NafsaBehaviours, BestFishNeverMakesTheRandomMove) {
   Problem p(Bounds::uniform(1, -10, 10), [](const Eigen::VectorXd& x) {
     return std::min(x.squaredNorm(), 20.0 + 1000.0 * (x[0] - 5.0) * (x[0] - 5.0));
   });
-  detail::RunTracker tracker(p, unlimited());
-  SwarmRng rng(1);
-  nb::Context ctx(tracker, rng, 3);
-  nb::FishSwarm s;
+  Bench bench(p, 1);
+  auto& [tracker, rng, ctx, s] = bench;
   s.x = {Eigen::VectorXd::Constant(1, 0.0), Eigen::VectorXd::Constant(1, 5.0)};
   s.f = {0.0, 20.0};
   s.best = 0;
@@ -80,10 +94,8 @@ TEST(NafsaBehaviours, BestFishNeverMakesTheRandomMove) {
 
 TEST(NafsaBehaviours, IndividualIsGreedy) {
   Problem p = sphere(2);
-  detail::RunTracker tracker(p, unlimited());
-  SwarmRng rng(2);
-  nb::Context ctx(tracker, rng, 3);
-  nb::FishSwarm s;
+  Bench bench(p, 2);
+  auto& [tracker, rng, ctx, s] = bench;
   s.x = {Eigen::Vector2d(3.0, -2.0), Eigen::Vector2d(9.0, 9.0)};
   s.f = {13.0, 162.0};
   s.best = 0;
@@ -103,10 +115,8 @@ TEST(NafsaBehaviours, IndividualIsGreedy) {
 
 TEST(NafsaBehaviours, Eq10BestFishJumpsToTheBetterCentre) {
   Problem p = sphere(1);
-  detail::RunTracker tracker(p, unlimited());
-  SwarmRng rng(5);
-  nb::Context ctx(tracker, rng, 3);
-  nb::FishSwarm s;
+  Bench bench(p, 5);
+  auto& [tracker, rng, ctx, s] = bench;
   s.x = {Eigen::VectorXd::Constant(1, -1.0), Eigen::VectorXd::Constant(1, 1.2)};
   s.f = {1.0, 1.44};
   s.best = 0;
@@ -124,10 +134,8 @@ TEST(NafsaBehaviours, GroupTowardBestWhenCentreIsWorse) {
   // f = |x - 3|: fish at 2.9 (best), 2.5 and 10; centre 5.13 is worse than fish 0 and 1.
   Problem p(Bounds::uniform(1, -20, 20),
             [](const Eigen::VectorXd& x) { return std::abs(x[0] - 3.0); });
-  detail::RunTracker tracker(p, unlimited());
-  SwarmRng rng(6);
-  nb::Context ctx(tracker, rng, 3);
-  nb::FishSwarm s;
+  Bench bench(p, 6);
+  auto& [tracker, rng, ctx, s] = bench;
   s.x = {Eigen::VectorXd::Constant(1, 2.9), Eigen::VectorXd::Constant(1, 2.5),
          Eigen::VectorXd::Constant(1, 10.0)};
   s.f = {0.1, 0.5, 7.0};
@@ -153,11 +161,7 @@ TEST(Nafsa, VisualDefaultsToHalfWidthAndSizeIsChecked) {
 
 TEST(Nafsa, InvalidOptionsNameTheField) {
   Problem p = sphere(2);
-  auto check = [&](auto mutate, const std::string& field) {
-    NafsaOptions o;
-    mutate(o);
-    test::expect_option_error([&] { nafsa(p, o); }, field);
-  };
+  auto check = test::option_checker<NafsaOptions>([&](const NafsaOptions& o) { nafsa(p, o); });
   check([](NafsaOptions& o) { o.fish = 1; }, "fish");
   check([](NafsaOptions& o) { o.cf_min = 0.0; }, "cf_min");
   check([](NafsaOptions& o) { o.cf_max = 1.0; }, "cf_max");

@@ -29,6 +29,17 @@ void expect_option_error(F&& f, const std::string& field) {
   }
 }
 
+/// check(mutate, field): default Options changed by `mutate` make `run` throw an OptionError
+/// naming `field`.
+template <typename Options, typename Run>
+auto option_checker(Run run) {
+  return [run](auto mutate, const std::string& field) {
+    Options o;
+    mutate(o);
+    expect_option_error([&] { run(o); }, field);
+  };
+}
+
 /// The sphere |x|^2 in the box [-half, half]^dim, for behaviour tests.
 inline Problem sphere(int dim, double half = 10.0) {
   return Problem(

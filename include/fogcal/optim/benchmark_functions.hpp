@@ -17,16 +17,11 @@
 #pragma once
 
 #include <cstdint>
-#include <string>
 #include <string_view>
-#include <vector>
 
 #include "fogcal/optim/problem.hpp"
 
 namespace fogcal::optim {
-
-/// Names make_benchmark_problem accepts (cec2014-N for N = 1..30 listed as "cec2014-1" ...).
-std::vector<std::string> benchmark_function_names();
 
 /// The benchmark `name` in `dim` dimensions, with `known_minimum` set. OptionError naming
 /// "function" or "dim" when unknown / unsupported.

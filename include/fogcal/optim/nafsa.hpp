@@ -17,18 +17,15 @@
 ///
 /// Loop: initialise -> best = argmin f -> repeat {individual for all; group for all; eq. 5}.
 /// Every candidate is clipped into the box before evaluation. X_best in the group behaviour is
-/// the best fish at the start of the group phase.
+/// the best fish at the start of the group phase. The behaviours are in nafsa.cpp (declared in
+/// src/optim/detail/nafsa_behaviours.hpp); the run loop is the swarm driver's.
 #pragma once
 
 #include <cstdint>
-#include <vector>
 
 #include <Eigen/Core>
 
-#include "fogcal/core/seed.hpp"
-#include "fogcal/optim/detail/run_tracker.hpp"
 #include "fogcal/optim/problem.hpp"
-#include "fogcal/optim/swarm_rng.hpp"
 
 namespace fogcal::optim {
 
@@ -37,7 +34,7 @@ struct NafsaOptions {
   int fish = 50;
   /// Initial Visual per dimension, absolute units; empty = the box half-width.
   Eigen::VectorXd visual;
-  /// Range of the contraction factor (paper: 1e-6, 0.999999). CF ~ U(0,1) shrinks Visual by
+  /// Range of the contraction factor (the paper's: 1e-6, 0.999999). CF ~ U(0,1) shrinks Visual by
   /// about e per iteration: after 60 iterations it is ~1e-26 of its start.
   double cf_min = 1e-6;
   double cf_max = 0.999999;
@@ -55,45 +52,4 @@ struct NafsaOptions {
 /// Runs NAFSA. Deterministic for a given seed.
 OptimResult nafsa(const Problem& problem, const NafsaOptions& options);
 
-/// The behaviours of NAFSA, exposed for unit tests.
-namespace nafsa_behaviours {
-
-struct FishSwarm {
-  std::vector<Eigen::VectorXd> x;
-  std::vector<double> f;
-  int best = 0;            ///< index of the current best fish
-  Eigen::VectorXd visual;  ///< v, absolute units
-  int size() const { return static_cast<int>(x.size()); }
-  void update_best();  ///< best = argmin f
-};
-
-/// RNG, tracker and scratch buffers.
-struct Context {
-  Context(detail::RunTracker& tracker, SwarmRng& rng, int try_number);
-  detail::RunTracker& tracker;
-  SwarmRng& rng;
-  const Bounds& bounds;
-  int try_number;
-  Eigen::VectorXd trial;
-  Eigen::VectorXd u;  ///< uniform draws
-  Eigen::VectorXd centre;
-  Eigen::VectorXd best_x;
-  int random_moves = 0;  ///< count of random moves (diagnostics, tests)
-};
-
-/// Fish uniform in the box, evaluated; best = argmin.
-void initialise(Context& ctx, FishSwarm& s, int n_fish);
-/// eq. 4: CF = CFmin + (CFmax - CFmin) rand.
-double contraction_factor(SwarmRng& rng, double cf_min, double cf_max);
-/// eq. 5: v_d <- max(CF v_d, v_min,d) (v_min empty = no floor).
-void contraction(Eigen::VectorXd& visual, double cf, const Eigen::VectorXd& visual_min);
-/// Random move of fish i: X_i <- clip(X_i + v ⊙ U(-1,1)^D), accepted even if worse. Never
-/// called for the best fish.
-void random_move(Context& ctx, FishSwarm& s, int i);
-/// eqs. 6-7: individual behaviour (prey, then the random move unless i is the best fish).
-void individual(Context& ctx, FishSwarm& s, int i);
-/// eqs. 8-10: group behaviour of all fish (centre evaluated once), then best = argmin.
-void group(Context& ctx, FishSwarm& s);
-
-}  // namespace nafsa_behaviours
 }  // namespace fogcal::optim

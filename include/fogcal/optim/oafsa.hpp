@@ -16,20 +16,32 @@
 /// (fixed mode, once): keep the best point, multiply Visual0 and Step0 by `reinit_scale`, draw a
 /// new swarm uniformly within the new Visual0 around the stored best (one fish *at* it), and
 /// restart the schedule over the remaining budget: G / Gmax -> (p - p0) / (1 - p0).
+///
+/// The schedule and the secondary initialisation are in oafsa.cpp (declared in
+/// src/optim/detail/oafsa_behaviours.hpp), on top of SAFSA's behaviours (safsa.cpp).
 #pragma once
 
 #include <cstdint>
+#include <string_view>
 
+#include "fogcal/core/enum_names.hpp"
 #include "fogcal/optim/problem.hpp"
-#include "fogcal/optim/safsa.hpp"
 
 namespace fogcal::optim {
 
 enum class SecondaryInit { off, automatic, at_iteration };
-std::string_view to_string(SecondaryInit m);
+inline constexpr EnumTable<SecondaryInit, 3> kSecondaryInitNames{
+    {{SecondaryInit::off, "off"},
+     {SecondaryInit::automatic, "auto"},
+     {SecondaryInit::at_iteration, "fixed"}}};
+inline std::string_view to_string(SecondaryInit m) {
+  return enum_name(kSecondaryInitNames, m);
+}
 /// "off" | "auto" | "fixed"; OptionError naming `field` otherwise.
-SecondaryInit parse_secondary_init(std::string_view text,
-                                   std::string_view field = "secondary_init");
+inline SecondaryInit parse_secondary_init(std::string_view text,
+                                          std::string_view field = "secondary_init") {
+  return parse_enum(kSecondaryInitNames, text, field);
+}
 
 struct OafsaOptions {
   int fish = 50;
@@ -58,16 +70,5 @@ struct OafsaOptions {
 
 /// Runs OAFSA. Deterministic for a given seed.
 OptimResult oafsa(const Problem& problem, const OafsaOptions& options);
-
-namespace oafsa_behaviours {
-/// eq. 1: lambda = exp(-30 t^s), t = G / Gmax in [0, 1].
-double attenuation(double t, int s);
-/// eqs. 2-3: value0 * lambda + floor.
-double attenuated(double value0, double lambda, double floor);
-/// Secondary initialisation: fish 0 at the stored best (tracker.best_x, its known value, not
-/// re-evaluated), the others uniform within visual0 (scaled) around it, clipped and evaluated.
-void secondary_initialisation(safsa_behaviours::Context& ctx, safsa_behaviours::FishSwarm& s,
-                              double visual0);
-}  // namespace oafsa_behaviours
 
 }  // namespace fogcal::optim

@@ -27,7 +27,8 @@ namespace fogcal::optim {
 struct PagmoOptions {
   /// pso | de | sade | cmaes | abc | gwo | xnes
   std::string algorithm = "pso";
-  /// Population (pagmo constraints: de >= 5, sade >= 7, cmaes >= 5, xnes >= 5, others >= 2).
+  /// Population, at least the registry's min_population (pagmo's constraints: de, cmaes, xnes
+  /// >= 5, sade >= 7, others >= 2).
   int population = 50;
   StopCriteria stop{.max_evaluations = 0, .max_iterations = 60};
   std::uint64_t seed = 1;
@@ -35,7 +36,7 @@ struct PagmoOptions {
   void validate() const;  ///< OptionError naming the field
 };
 
-/// The algorithm names PagmoOptions accepts.
+/// The algorithm names PagmoOptions accepts: the registry's pagmo2 entries (registry.hpp).
 std::vector<std::string> pagmo_algorithms();
 
 /// Runs one pagmo2 algorithm on `problem`. Deterministic for a given seed.

@@ -1,7 +1,8 @@
 /// @file
 /// The bounded-problem contract shared by every optimiser in fogcal (ours and the pagmo2 /
-/// Ceres peers), algorithms.md §6: a box, an objective (single and batch evaluation) and one
-/// counter of every evaluation. Optimisers are judged by evaluations, not iterations.
+/// Ceres peers), algorithms.md §6: a box and an objective (optionally residuals). Optimisers are
+/// judged by evaluations, not iterations: each run counts every call of the objective (and of the
+/// residuals) against its budget and reports the count in OptimResult::evaluations.
 ///
 /// Bounds policy (one, documented, tested): every candidate is clipped into the box after every
 /// move, before it is evaluated.
@@ -15,6 +16,8 @@
 #include <vector>
 
 #include <Eigen/Core>
+
+#include "fogcal/core/enum_names.hpp"
 
 namespace fogcal::optim {
 
@@ -39,8 +42,8 @@ struct Bounds {
   void validate(std::string_view field = "bounds") const;
 };
 
-/// A bounded minimisation problem. Every call of the objective, single or batch, is counted.
-/// Not thread-safe: one Problem per concurrent run (Monte Carlo runs make their own).
+/// A bounded minimisation problem. Not thread-safe unless its objective is (an objective may keep
+/// buffers): one Problem per concurrent run (Monte Carlo runs make their own).
 class Problem {
  public:
   using Objective = std::function<double(const Eigen::VectorXd& x)>;
@@ -49,23 +52,19 @@ class Problem {
 
   Problem(Bounds bounds, Objective f, std::string name = "problem");
 
-  /// Evaluates f(x), counting one evaluation. x must lie in the box (callers clip first).
-  double operator()(const Eigen::VectorXd& x) const;
-  /// Evaluates each column of X (dim x n) into f (size n), counting n evaluations.
-  void evaluate_batch(const Eigen::MatrixXd& X, Eigen::VectorXd& f) const;
+  /// Evaluates f(x). x must lie in the box (callers clip first).
+  double operator()(const Eigen::VectorXd& x) const { return f_(x); }
 
   const Bounds& bounds() const { return bounds_; }
   int dim() const { return bounds_.dim(); }
   const std::string& name() const { return name_; }
-  std::int64_t evaluations() const { return evaluations_; }
-  void reset_evaluations() const { evaluations_ = 0; }
 
   /// Attaches the residual form (least-squares peers, e.g. Levenberg-Marquardt); the objective
   /// should be a monotone function of |r|. `count` = number of residuals (>= 1).
   void set_residuals(Residuals r, int count);
   bool has_residuals() const { return static_cast<bool>(r_); }
   int residual_count() const { return residual_count_; }
-  /// Evaluates the residuals at x (in the box) into r, counting one evaluation.
+  /// Evaluates the residuals at x (in the box) into r.
   void residuals(const Eigen::VectorXd& x, Eigen::VectorXd& r) const;
 
   /// Known optimum value, when there is one (benchmark functions), for error reporting.
@@ -77,7 +76,6 @@ class Problem {
   Residuals r_;
   int residual_count_ = 0;
   std::string name_;
-  mutable std::int64_t evaluations_ = 0;
 };
 
 /// Budgets; an optimiser stops at the first one met. 0 disables a budget (but at least one of
@@ -93,7 +91,14 @@ struct StopCriteria {
 };
 
 enum class StopReason { max_evaluations, max_iterations, target_reached, stagnation };
-std::string_view to_string(StopReason r);
+inline constexpr EnumTable<StopReason, 4> kStopReasonNames{
+    {{StopReason::max_evaluations, "max_evaluations"},
+     {StopReason::max_iterations, "max_iterations"},
+     {StopReason::target_reached, "target_reached"},
+     {StopReason::stagnation, "stagnation"}}};
+inline std::string_view to_string(StopReason r) {
+  return enum_name(kStopReasonNames, r);
+}
 
 /// One convergence-log row, written once per iteration (and once after initialisation).
 struct LogEntry {

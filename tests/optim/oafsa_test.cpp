@@ -1,104 +1,27 @@
-// SAFSA behaviours (Li 2002) and OAFSA's schedule (paper eqs. 1-3) and secondary
-// initialisation.
+// OAFSA's schedule (paper eqs. 1-3) and secondary initialisation, and OAFSA runs.
 #include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
 #include "fogcal/optim/oafsa.hpp"
-#include "fogcal/optim/safsa.hpp"
+#include "optim/detail/oafsa_behaviours.hpp"
+#include "optim/detail/random.hpp"
+#include "optim/detail/run_tracker.hpp"
+#include "optim/detail/safsa_behaviours.hpp"
 #include "test_support.hpp"
 
 namespace fogcal::optim {
 namespace {
 
-namespace sb = safsa_behaviours;
-namespace ob = oafsa_behaviours;
+namespace sb = detail::safsa;
+namespace ob = detail::oafsa;
+using detail::SwarmRng;
 
 using test::sphere;
 using test::unlimited;
-
-TEST(SafsaBehaviours, CrowdingTest) {
-  // not crowded when n_f / N < δ
-  EXPECT_FALSE(sb::is_crowded(0, 10, 0.618));
-  EXPECT_FALSE(sb::is_crowded(6, 10, 0.618));
-  EXPECT_TRUE(sb::is_crowded(7, 10, 0.618));
-  EXPECT_TRUE(sb::is_crowded(5, 10, 0.5));  // n_f / N = δ is crowded
-  EXPECT_FALSE(sb::is_crowded(4, 10, 0.5));
-}
-
-TEST(SafsaBehaviours, NeighboursInTheScaledSpace) {
-  // Box half-widths 1 and 100: (0,0) and (0,50) are 0.5 apart (scaled), (0.6,0) is 0.6 apart.
-  Problem p(Bounds{Eigen::Vector2d(-1, -100), Eigen::Vector2d(1, 100)},
-            [](const Eigen::VectorXd& x) { return x.squaredNorm(); });
-  detail::RunTracker tracker(p, unlimited());
-  SwarmRng rng(1);
-  sb::Context ctx(tracker, rng, 0.55, 0.1, 0.618, 5);
-  sb::FishSwarm s;
-  s.x = {Eigen::Vector2d(0, 0), Eigen::Vector2d(0, 50), Eigen::Vector2d(0.6, 0)};
-  s.f = {0.0, 2500.0, 0.36};
-  EXPECT_DOUBLE_EQ(ctx.scaled_distance(s.x[0], s.x[1]), 0.5);
-  sb::sync_scaled_positions(ctx, s);
-  sb::find_neighbours(ctx, s, 0, ctx.neighbourhood);
-  EXPECT_EQ(ctx.neighbourhood.count, 1);
-  EXPECT_EQ(ctx.neighbourhood.best, 1);
-  sb::neighbour_centre(ctx, ctx.neighbourhood);
-  EXPECT_DOUBLE_EQ(ctx.neighbourhood.centre[1], 50.0);
-}
-
-TEST(SafsaBehaviours, CrowdedSwarmFallsBackToPrey) {
-  // Three fish together: n_f / N = 2/3 >= δ = 0.5, so swarm skips the centre and preys.
-  Problem p = sphere(2);
-  detail::RunTracker tracker(p, unlimited());
-  SwarmRng rng(2);
-  sb::Context ctx(tracker, rng, 0.5, 0.1, 0.5, 1);
-  sb::FishSwarm s;
-  s.x = {Eigen::Vector2d(5, 5), Eigen::Vector2d(5.1, 5), Eigen::Vector2d(4.9, 5)};
-  s.f = {50.0, 51.01, 49.01};
-  sb::sync_scaled_positions(ctx, s);
-  sb::find_neighbours(ctx, s, 0, ctx.neighbourhood);
-  ASSERT_EQ(ctx.neighbourhood.count, 2);
-  const auto before = tracker.evaluations();
-  sb::swarm(ctx, s, 0, ctx.neighbourhood, ctx.swarm_candidate);
-  // prey with one try: 1 trial + 1 move (success) or 1 trial + 1 random move: 2 evaluations;
-  // the not-crowded path would have evaluated the centre first (3 with a successful step).
-  EXPECT_EQ(tracker.evaluations() - before, 2);
-  // with δ = 0.9 it is not crowded: the centre (5, 5) is evaluated first; f = 50 is not < 50,
-  // so it preys as well: 1 + 2 = 3 evaluations.
-  ctx.crowd_factor = 0.9;
-  const auto before2 = tracker.evaluations();
-  sb::swarm(ctx, s, 0, ctx.neighbourhood, ctx.swarm_candidate);
-  EXPECT_EQ(tracker.evaluations() - before2, 3);
-}
-
-TEST(SafsaBehaviours, StepTowardMovesAtMostStep) {
-  Problem p = sphere(2);
-  detail::RunTracker tracker(p, unlimited());
-  SwarmRng rng(3);
-  sb::Context ctx(tracker, rng, 0.5, 0.1, 0.5, 1);
-  const Eigen::Vector2d xi(0, 0), target(5, 0);
-  Eigen::VectorXd out(2);
-  for (int i = 0; i < 100; ++i) {
-    sb::step_toward(ctx, xi, target, out);
-    EXPECT_LE(ctx.scaled_distance(xi, out), 0.1 + 1e-12);
-    EXPECT_GE(out[0], 0.0);
-    EXPECT_EQ(out[1], 0.0);
-  }
-}
-
-TEST(Safsa, InvalidOptionsNameTheField) {
-  Problem p = sphere(2);
-  auto check = [&](auto mutate, const std::string& field) {
-    SafsaOptions o;
-    mutate(o);
-    test::expect_option_error([&] { safsa(p, o); }, field);
-  };
-  check([](SafsaOptions& o) { o.fish = 1; }, "fish");
-  check([](SafsaOptions& o) { o.visual = 0.0; }, "visual");
-  check([](SafsaOptions& o) { o.step = -1.0; }, "step");
-  check([](SafsaOptions& o) { o.crowd_factor = 1.0; }, "crowd_factor");
-  check([](SafsaOptions& o) { o.try_number = 0; }, "try_number");
-  check([](SafsaOptions& o) { o.stop.max_evaluations = -5; }, "max_evaluations");
-}
 
 TEST(OafsaBehaviours, AttenuationAtStartAndEnd) {
   EXPECT_DOUBLE_EQ(ob::attenuation(0.0, 5), 1.0);              // G = 0
@@ -113,11 +36,7 @@ TEST(OafsaBehaviours, AttenuationAtStartAndEnd) {
 
 TEST(Oafsa, InvalidOptionsNameTheField) {
   Problem p = sphere(2);
-  auto check = [&](auto mutate, const std::string& field) {
-    OafsaOptions o;
-    mutate(o);
-    test::expect_option_error([&] { oafsa(p, o); }, field);
-  };
+  auto check = test::option_checker<OafsaOptions>([&](const OafsaOptions& o) { oafsa(p, o); });
   check([](OafsaOptions& o) { o.fish = 0; }, "fish");
   check([](OafsaOptions& o) { o.visual0 = 0.0; }, "visual0");
   check([](OafsaOptions& o) { o.step0 = 0.0; }, "step0");
@@ -136,16 +55,53 @@ TEST(Oafsa, InvalidOptionsNameTheField) {
 }
 
 TEST(Oafsa, SecondaryInitialisationAtFixedIterationKeepsTheBest) {
-  Problem p = sphere(3);
+  // The sphere in a +-10 box, recording every point evaluated.
+  auto seen = std::make_shared<std::vector<Eigen::VectorXd>>();
+  Problem p(
+      Bounds::uniform(3, -10.0, 10.0),
+      [seen](const Eigen::VectorXd& x) {
+        seen->push_back(x);
+        return x.squaredNorm();
+      },
+      "sphere");
   OafsaOptions off, fixed;
   off.secondary_init = SecondaryInit::off;
   fixed.secondary_init = SecondaryInit::at_iteration;
   fixed.reinit_iteration = 10;
   off.stop.max_iterations = fixed.stop.max_iterations = 20;
-  const OptimResult a = oafsa(p, off), b = oafsa(p, fixed);
+  const OptimResult a = oafsa(p, off);
+  seen->clear();
+  const OptimResult b = oafsa(p, fixed);
   // identical up to the re-initialisation, different afterwards
   for (int g = 0; g <= 10; ++g) EXPECT_EQ(a.log[g].current_best, b.log[g].current_best);
   EXPECT_NE(a.log[12].current_best, b.log[12].current_best);
+
+  // The stored best: the best of the evaluations up to iteration 10.
+  const LogEntry& at_restart = b.log[10];
+  const auto e10 = static_cast<std::size_t>(at_restart.evaluations);
+  ASSERT_GE(seen->size(), e10 + static_cast<std::size_t>(fixed.fish));
+  std::size_t best = 0;
+  for (std::size_t k = 1; k < e10; ++k) {
+    if ((*seen)[k].squaredNorm() < (*seen)[best].squaredNorm()) best = k;
+  }
+  const Eigen::VectorXd stored = (*seen)[best];
+  ASSERT_EQ(stored.squaredNorm(), at_restart.best_ever);
+  // By iteration 10 the swarm has drifted off the stored best, so that a restart around the
+  // current swarm would differ from one around the stored best.
+  ASSERT_GT(at_restart.current_best, at_restart.best_ever);
+  // The restart is around the stored best: the N - 1 new fish (the evaluations right after row
+  // 10) lie within the new Visual0 (visual0 * reinit_scale half-widths) of it. Fish 0 is the
+  // stored best itself, not re-evaluated (OafsaBehaviours.SecondaryInitialisationAroundThe-
+  // StoredBest). A restart around the current swarm's best fails here.
+  const double radius = fixed.visual0 * fixed.reinit_scale * 10.0;
+  for (std::size_t k = e10; k < e10 + static_cast<std::size_t>(fixed.fish) - 1; ++k) {
+    EXPECT_LE(((*seen)[k] - stored).cwiseAbs().maxCoeff(), radius + 1e-12) << "evaluation " << k;
+  }
+  // The best so far never worsens across the restart.
+  for (std::size_t g = 1; g < b.log.size(); ++g) {
+    EXPECT_LE(b.log[g].best_ever, b.log[g - 1].best_ever) << "row " << g;
+  }
+  EXPECT_LE(b.best_f, at_restart.best_ever);
 }
 
 TEST(OafsaBehaviours, SecondaryInitialisationAroundTheStoredBest) {

@@ -1,17 +1,21 @@
 /// @file
-/// Cheap uniform draws from the swarms' engine (SwarmRng, swarm_rng.hpp) for the swarms' inner
-/// loops. The random numbers are the optimisers' main cost per evaluation (one per dimension per
-/// candidate), so: no division (multiply by a power of two), and vector draws take two 32-bit
-/// uniforms from each 64-bit engine output. Deterministic for a given engine state.
+/// The swarms' random numbers. The engine is xoshiro256** (FastRng, core/seed.hpp), seeded from
+/// the options' seed: std::mt19937_64's state regeneration was ~40 % of NAFSA's own cost per
+/// evaluation. The draws below are the optimisers' main cost per evaluation (one per dimension
+/// per candidate), so: no division (multiply by a power of two), and vector draws take two
+/// 32-bit uniforms from each 64-bit engine output. Deterministic for a given engine state.
 #pragma once
 
 #include <cstdint>
 
 #include <Eigen/Core>
 
-#include "fogcal/optim/swarm_rng.hpp"
+#include "fogcal/core/seed.hpp"
 
 namespace fogcal::optim::detail {
+
+/// The swarms' engine.
+using SwarmRng = FastRng;
 
 /// U[0, 1) with 53 random bits.
 inline double uniform01(SwarmRng& rng) {

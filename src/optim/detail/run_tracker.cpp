@@ -1,4 +1,4 @@
-#include "fogcal/optim/detail/run_tracker.hpp"
+#include "optim/detail/run_tracker.hpp"
 
 #include <algorithm>
 #include <cmath>

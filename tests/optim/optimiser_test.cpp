@@ -1,7 +1,8 @@
-// The shared run contract (algorithms.md §6), for every method behind optimise(): never leaves
-// the box, best ever monotone, evaluations <= budget, same seed => identical log, other seed =>
-// other log.
+// optimise() and MethodOptions (optimiser.hpp). The shared run contract (algorithms.md §6), for
+// every method behind optimise(): never leaves the box, best ever monotone, evaluations <= budget
+// (and = the calls of the objective), same seed => identical log, other seed => other log.
 #include <cmath>
+#include <cstdint>
 #include <memory>
 #include <string>
 
@@ -14,15 +15,18 @@
 namespace fogcal::optim {
 namespace {
 
-/// A shifted sphere on a lopsided box that records any evaluation outside the box.
+/// A shifted sphere on a lopsided box that records any evaluation outside the box and counts
+/// every call of the objective and of the residuals.
 struct Watched {
   std::shared_ptr<int> outside = std::make_shared<int>(0);
+  std::shared_ptr<std::int64_t> calls = std::make_shared<std::int64_t>(0);
   Problem problem;
   explicit Watched(int dim)
       : problem(
             Bounds{Eigen::VectorXd::LinSpaced(dim, -3.0, -1.0),
                    Eigen::VectorXd::LinSpaced(dim, 2.0, 7.0)},
-            [o = outside, dim](const Eigen::VectorXd& x) {
+            [o = outside, n = calls, dim](const Eigen::VectorXd& x) {
+              ++*n;
               const Bounds b{Eigen::VectorXd::LinSpaced(dim, -3.0, -1.0),
                              Eigen::VectorXd::LinSpaced(dim, 2.0, 7.0)};
               if (!b.contains(x)) ++*o;
@@ -34,7 +38,8 @@ struct Watched {
             "watched") {
     // residual form for lm: r = x - c
     problem.set_residuals(
-        [dim](const Eigen::VectorXd& x, Eigen::VectorXd& r) {
+        [n = calls, dim](const Eigen::VectorXd& x, Eigen::VectorXd& r) {
+          ++*n;
           Eigen::VectorXd c = Eigen::VectorXd::Constant(dim, 0.5);
           c[dim - 1] = 9.0;
           r = x - c;
@@ -62,7 +67,7 @@ TEST_P(ContractTest, StaysInBoxMonotoneWithinBudget) {
   EXPECT_EQ(*w.outside, 0) << "evaluations outside the box";
   EXPECT_TRUE(w.problem.bounds().contains(r.best_x));
   EXPECT_LE(r.evaluations, budget);
-  EXPECT_EQ(r.evaluations, w.problem.evaluations());
+  EXPECT_EQ(r.evaluations, *w.calls);  // the tracker counts every call
   ASSERT_FALSE(r.log.empty());
   EXPECT_EQ(r.log.front().iteration, 0);
   for (std::size_t i = 1; i < r.log.size(); ++i) {
