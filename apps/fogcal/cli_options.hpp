@@ -24,8 +24,9 @@ CLI::Option* add_enum(CLI::App& app, const std::string& name, E& target,
   // Through a string: CLI11 2.1 would find the library's to_string(E) (a string_view) by ADL.
   return app
       .add_option_function<std::string>(
-          name, [&target, &table, name](const std::string& s) { target = parse_enum(table, s, name); },
-          help + " (" + enum_choices(table) + ")")
+          name,
+          [&target, &table, name](const std::string& s) { target = parse_enum(table, s, name); },
+          help)
       ->check(CLI::IsMember(enum_names(table)))
       ->default_str(std::string(enum_name(table, target)));
 }

@@ -5,7 +5,7 @@
 #include <fmt/format.h>
 
 #include "fogcal/core/error.hpp"
-#include "fogcal/optim/optimiser.hpp"
+#include "fogcal/optim/registry.hpp"
 
 namespace fogcal::calib {
 
@@ -62,25 +62,6 @@ EstimatorOutput run_swarm(const std::string& method, const StaticPositions& d,
   return out;
 }
 
-// Swarms and peers, in the optimiser's order; their descriptions and population limits.
-struct SwarmEntry {
-  const char* name;
-  const char* description;
-  int min_population;
-};
-constexpr SwarmEntry kSwarms[] = {
-    {"nafsa", "novel artificial fish swarm (Yazdani 2013; the paper's method), three phases", 2},
-    {"oafsa", "optimal AFSA: attenuated Visual/Step, secondary initialisation (paper eqs. 1-3)", 2},
-    {"safsa", "standard AFSA (Li Xiaolei 2002)", 2},
-    {"pso", "pagmo2 particle swarm", 2},
-    {"de", "pagmo2 differential evolution", 5},
-    {"sade", "pagmo2 self-adaptive differential evolution", 7},
-    {"cmaes", "pagmo2 CMA-ES (force_bounds)", 5},
-    {"abc", "pagmo2 artificial bee colony", 2},
-    {"gwo", "pagmo2 grey wolf optimiser", 2},
-    {"xnes", "pagmo2 exponential natural evolution strategies", 5},
-};
-
 std::vector<EstimatorInfo> build_registry() {
   std::vector<EstimatorInfo> r;
   EstimatorInfo lm;
@@ -90,19 +71,19 @@ std::vector<EstimatorInfo> build_registry() {
   lm.needs_residuals = true;
   lm.run = run_lm;
   r.push_back(lm);
-  const auto optimisers = optim::available_methods();
-  for (const SwarmEntry& e : kSwarms) {
-    if (std::find(optimisers.begin(), optimisers.end(), e.name) == optimisers.end()) continue;
+  // Every optimiser that minimises an indicator (not the residual-based generic LM peer) runs
+  // the three-phase identification.
+  for (const optim::MethodInfo& m : optim::optimiser_registry()) {
+    if (m.needs_residuals) continue;
     EstimatorInfo s;
-    s.name = e.name;
-    s.description = e.description;
+    s.name = std::string(m.name);
+    s.description = std::string(m.description) + ", three-phase identification";
     s.searches_box = true;
-    s.min_population = e.min_population;
-    const std::string name = e.name;
+    s.min_population = m.min_population;
+    const std::string name = s.name;
     s.run = [name](const StaticPositions& d, const Coefficients& preset,
-                   const EstimatorSettings& st, std::uint64_t seed) {
-      return run_swarm(name, d, preset, st, seed);
-    };
+                   const EstimatorSettings& st,
+                   std::uint64_t seed) { return run_swarm(name, d, preset, st, seed); };
     r.push_back(std::move(s));
   }
   EstimatorInfo tt;

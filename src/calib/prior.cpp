@@ -16,8 +16,8 @@ namespace fogcal::calib {
 namespace {
 
 // Paper Table 1: initial Visual per dimension (50 fish, 60 iterations).
-constexpr std::array<double, 3> kPaperK = {5.0, 2.0, 0.1};  // bit*h/deg, for K ~ 645
-constexpr std::array<double, 3> kPaperBias = {0.005, 0.002, 0.0001};       // deg/h
+constexpr std::array<double, 3> kPaperK = {5.0, 2.0, 0.1};            // bit*h/deg, for K ~ 645
+constexpr std::array<double, 3> kPaperBias = {0.005, 0.002, 0.0001};  // deg/h
 constexpr std::array<double, 6> kPaperE = {5e-4, 2e-4, 1e-5, 5e-6, 2e-6, 1e-6};  // rad
 
 }  // namespace
@@ -42,7 +42,8 @@ Prior prior_from_json(const nlohmann::json& j, std::string_view source) {
                                     "misalignment_arcsec)",
                                     it.key()));
     }
-    if (!it->is_number()) throw_input_error(source, 0, fmt::format("'{}' must be a number", it.key()));
+    if (!it->is_number())
+      throw_input_error(source, 0, fmt::format("'{}' must be a number", it.key()));
     *target = it->get<double>();
   }
   try {

@@ -90,8 +90,7 @@ double unit_scale_factor(GyroUnit unit) {
 
 Coefficients default_preset(const StaticData& data) {
   const double k = unit_scale_factor(data.unit);
-  return Coefficients::ideal(std::isnan(k) ? mean_norm(data.positions) / wgs84::kEarthRateDph
-                                           : k);
+  return Coefficients::ideal(std::isnan(k) ? mean_norm(data.positions) / wgs84::kEarthRateDph : k);
 }
 
 void check_units(const StaticData& data, const Coefficients& preset, double tol) {
@@ -227,10 +226,12 @@ RecalibrationReport recalibrate(const StaticData& data, const RecalibrationOptio
     for (int i = 0; i < kNumCoefficients; ++i) {
       const double f = rep.at_bound_fraction[static_cast<std::size_t>(i)];
       if (f > 0.0) {
-        held += fmt::format("{}{}", held.empty() ? "" : ", ",
-                            options.runs > 1
-                                ? fmt::format("{} ({:.0f} % of runs)", kCoefficientNames[static_cast<std::size_t>(i)], 100.0 * f)
-                                : std::string(kCoefficientNames[static_cast<std::size_t>(i)]));
+        held +=
+            fmt::format("{}{}", held.empty() ? "" : ", ",
+                        options.runs > 1
+                            ? fmt::format("{} ({:.0f} % of runs)",
+                                          kCoefficientNames[static_cast<std::size_t>(i)], 100.0 * f)
+                            : std::string(kCoefficientNames[static_cast<std::size_t>(i)]));
       }
     }
     if (!held.empty()) {
@@ -335,17 +336,19 @@ nlohmann::ordered_json RecalibrationReport::to_json() const {
                 {"note", "Cramér-Rao bound of the Earth-rate norm at the estimate, gauge-fixed"}};
   nlohmann::ordered_json obs = nlohmann::ordered_json::object();
   const ObservableVector q = observable_part(estimate);
-  for (int i = 0; i < kNumObservable; ++i) obs[std::string(kObservableNames[static_cast<std::size_t>(i)])] = q[i];
-  j["observable"] = {{"estimated", obs},
-                     {"unobservable",
-                      std::vector<std::string>(kGaugeNames.begin(), kGaugeNames.end())},
-                     {"rank", observability.rank},
-                     {"condition_number", observability.condition_number}};
+  for (int i = 0; i < kNumObservable; ++i)
+    obs[std::string(kObservableNames[static_cast<std::size_t>(i)])] = q[i];
+  j["observable"] = {
+      {"estimated", obs},
+      {"unobservable", std::vector<std::string>(kGaugeNames.begin(), kGaugeNames.end())},
+      {"rank", observability.rank},
+      {"condition_number", observability.condition_number}};
   if (covariance) {
     nlohmann::ordered_json rows = nlohmann::ordered_json::array();
     for (int i = 0; i < kNumObservable; ++i) {
       std::vector<double> row(kNumObservable);
-      for (int k = 0; k < kNumObservable; ++k) row[static_cast<std::size_t>(k)] = (*covariance)(i, k);
+      for (int k = 0; k < kNumObservable; ++k)
+        row[static_cast<std::size_t>(k)] = (*covariance)(i, k);
       rows.push_back(row);
     }
     j["covariance"] = {
@@ -367,9 +370,9 @@ nlohmann::ordered_json RecalibrationReport::to_json() const {
                 {"at_bound_fraction", coefficient_object(at_bound_fraction)}};
   }
   if (lm) {
-    j["lm"] = {{"iterations", lm->iterations},   {"initial_cost", lm->initial_cost},
-               {"final_cost", lm->final_cost},   {"reduced_chi2", lm->reduced_chi2},
-               {"converged", lm->converged},     {"correlated_weights", lm->correlated},
+    j["lm"] = {{"iterations", lm->iterations},  {"initial_cost", lm->initial_cost},
+               {"final_cost", lm->final_cost},  {"reduced_chi2", lm->reduced_chi2},
+               {"converged", lm->converged},    {"correlated_weights", lm->correlated},
                {"termination", lm->termination}};
   }
   if (three_phase) {
@@ -389,8 +392,8 @@ nlohmann::ordered_json RecalibrationReport::to_json() const {
 std::string RecalibrationReport::brief_report() const {
   std::string s = fmt::format(
       "fogcal recalibrate {} - {} ({} positions, outputs in {}{})\n\n", source, method, positions,
-      to_string(unit), runs > 1 ? fmt::format(", {} runs{}", runs, bootstrap ? " bootstrap" : "")
-                                : std::string());
+      to_string(unit),
+      runs > 1 ? fmt::format(", {} runs{}", runs, bootstrap ? " bootstrap" : "") : std::string());
   s += "| coef | unit | preset | estimate | change | std | bound |";
   if (searched_box) s += " held by box |";
   s += "\n|---|---|---|---|---|---|---|";
@@ -413,10 +416,11 @@ std::string RecalibrationReport::brief_report() const {
     }
     s += "\n";
   }
-  s += fmt::format("\nindicator {}: {:.6g} at the preset, {:.6g} at the estimate", to_string(indicator),
-                   indicator_preset, indicator_estimate);
+  s += fmt::format("\nindicator {}: {:.6g} at the preset, {:.6g} at the estimate",
+                   to_string(indicator), indicator_preset, indicator_estimate);
   if (std::isfinite(chi2)) s += fmt::format("; chi2 {:.4g}", chi2);
-  if (std::isfinite(chi2_lm) && chi2_lm != chi2) s += fmt::format(" (least squares {:.4g})", chi2_lm);
+  if (std::isfinite(chi2_lm) && chi2_lm != chi2)
+    s += fmt::format(" (least squares {:.4g})", chi2_lm);
   s += fmt::format("; {:.0f} evaluations per run, {:.3f} s\n", evaluations_per_run, wall_s);
   s += fmt::format("termination: {}\n", enum_name(kTerminationNames, termination));
   for (const auto& n : notes) s += "note: " + n + "\n";

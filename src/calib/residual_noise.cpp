@@ -72,7 +72,8 @@ ResidualNoise residual_noise(const StaticPositions& data, const Coefficients& at
   for (int a = 0; a < 3; ++a) {
     const auto as = static_cast<std::size_t>(a);
     if (noise.axes[as].is_zero()) continue;
-    if (a == 0 || !noise.uniform()) ca = noise::dwell_mean_covariance(noise.axes[as], intervals, noise.flicker);
+    if (a == 0 || !noise.uniform())
+      ca = noise::dwell_mean_covariance(noise.axes[as], intervals, noise.flicker);
     if (!rn.correlated) ca = Eigen::MatrixXd(ca.diagonal().asDiagonal());
     rn.covariance += u.col(a).asDiagonal() * ca * u.col(a).asDiagonal();
   }

@@ -53,7 +53,7 @@ struct EstimatorOutput {
 
 struct EstimatorInfo {
   std::string name;
-  std::string description;  ///< one line, for help texts
+  std::string description;       ///< one line, for help texts
   bool needs_residuals = false;  ///< minimises the residuals r_k directly (least squares)
   bool searches_box = false;     ///< a swarm or peer: the answer is bounded by a search box
   bool needs_attitudes = false;  ///< uses the known attitudes (turntable)

@@ -40,10 +40,10 @@ inline constexpr EnumTable<BoxKind, 2> kBoxKindNames{
     {{BoxKind::prior, "prior"}, {BoxKind::paper, "paper"}}};
 
 struct Prior {
-  double scale_factor_ppm = 500.0;  ///< half-width of K, ppm of the preset
-  double bias_dph = 0.05;           ///< half-width of w0, deg/h
+  double scale_factor_ppm = 500.0;    ///< half-width of K, ppm of the preset
+  double bias_dph = 0.05;             ///< half-width of w0, deg/h
   double misalignment_arcsec = 60.0;  ///< half-width of each Egij, arcsec
-  void validate() const;            ///< OptionError naming the field
+  void validate() const;              ///< OptionError naming the field
 };
 
 /// Reads a prior file {"scale_factor_ppm": ..., "bias_dph": ..., "misalignment_arcsec": ...}
