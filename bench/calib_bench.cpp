@@ -8,6 +8,7 @@
 
 #include "fogcal/calib/least_squares.hpp"
 #include "fogcal/calib/observability.hpp"
+#include "fogcal/calib/residual_noise.hpp"
 #include "fogcal/calib/three_phase.hpp"
 #include "fogcal/calib/turntable.hpp"
 #include "fogcal/model/indicator.hpp"
@@ -60,6 +61,18 @@ void BM_LeastSquares24(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_LeastSquares24)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
+// The residual covariance alone (flicker bias instability correlating the 24 dwells): the part
+// of the generalised least squares that the noise model adds.
+void BM_ResidualCovariance24(benchmark::State& state) {
+  const auto& d = data24();
+  const fogcal::GyroNoiseOptions noise;
+  for (auto _ : state) {
+    auto rn = fogcal::calib::residual_noise(d, fogcal::Coefficients::paper_preset(), noise);
+    benchmark::DoNotOptimize(rn.cholesky(0, 0));
+  }
+}
+BENCHMARK(BM_ResidualCovariance24)->Unit(benchmark::kMicrosecond);
 
 void BM_ThreePhaseNafsa24(benchmark::State& state) {
   const auto& d = data24();

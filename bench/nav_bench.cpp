@@ -31,7 +31,7 @@ void BM_Mechanisation(benchmark::State& state) {
   const ImuLog& log = bench_log();
   nav::NavState s;
   s.q_bn = Eigen::Quaterniond(dcm_from_attitude(Attitude{0, 0, 60}));
-  s.pos = Eigen::Vector3d(29.6 * units::kDeg, 118.95 * units::kDeg, 108.0);
+  s.pos = Geodetic::from_degrees(29.6, 118.95, 108.0);
   nav::Mechanisation mech(s);
   const auto n = static_cast<Eigen::Index>(log.size());
   Eigen::Index k = 0;

@@ -72,6 +72,9 @@ void register_reproduce(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::Range(0, 1024));
   sub->add_flag("--quick", args->options.quick, "20 runs and a 20 Hz static run (tests, demos)");
+  sub->add_option("--static-hours", args->options.static_hours,
+                  "Length of the static navigation run, h (the paper: 24)")
+      ->capture_default_str();
   sub->add_flag("--force", args->force, "Overwrite existing outputs");
   sub->callback([args] { run(*args); });
 }

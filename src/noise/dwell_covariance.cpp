@@ -98,14 +98,18 @@ Eigen::MatrixXd dwell_mean_covariance(const NoiseTerms& terms,
   const double K2 = terms.random_walk * terms.random_walk;
   const double Q2 = terms.quantisation * terms.quantisation;
   const double R2 = terms.ramp * terms.ramp;
+  // The intervals in time order (they do not overlap: validated above).
+  std::vector<std::size_t> order(intervals.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
+    return intervals[x].start_s < intervals[y].start_s;
+  });
   for (Eigen::Index i = 0; i < n; ++i) {
     const Interval& a = intervals[static_cast<std::size_t>(i)];
     const double Ta = a.duration_s;
     const double ca = a.start_s + 0.5 * Ta;
-    // Diagonal: white, quantisation, random walk, ramp, GM components.
-    double v = N2 / Ta + 2.0 * Q2 / (Ta * Ta) + K2 * (a.start_s + Ta / 3.0) + R2 * ca * ca;
-    for (const auto& c : gm) v += gauss_markov_dwell_covariance(c.sigma, c.tau_s, a, a);
-    C(i, i) = v;
+    // Diagonal: white, quantisation, random walk, ramp (the Gauss-Markov parts below).
+    C(i, i) = N2 / Ta + 2.0 * Q2 / (Ta * Ta) + K2 * (a.start_s + Ta / 3.0) + R2 * ca * ca;
     for (Eigen::Index j = i + 1; j < n; ++j) {
       const Interval& b = intervals[static_cast<std::size_t>(j)];
       const Interval& first = a.start_s <= b.start_s ? a : b;
@@ -116,9 +120,42 @@ Eigen::MatrixXd dwell_mean_covariance(const NoiseTerms& terms,
       if (Q2 > 0.0 && touching(gap, std::max(Ta, b.duration_s))) {
         c -= Q2 / (Ta * b.duration_s);
       }
-      for (const auto& g : gm) c += gauss_markov_dwell_covariance(g.sigma, g.tau_s, a, b);
       C(i, j) = c;
       C(j, i) = c;
+    }
+  }
+  // Gauss-Markov components: for dwells p < q in time order the covariance is
+  // s^2 f_p f_q e^{-(start_q - end_p)/tau} with f = (tau/T)(1 - e^{-T/tau}); the gap factor of
+  // q is that of q-1 times e^{-(start_q - start_{q-1})/tau}, so a row costs products, not
+  // exponentials (3 n exponentials per component instead of n^2 / 2).
+  std::vector<double> f(order.size()), step(order.size());
+  for (const auto& g : gm) {
+    if (g.sigma == 0.0) continue;
+    const double s2 = g.sigma * g.sigma;
+    for (std::size_t k = 0; k < order.size(); ++k) {
+      const Interval& iv = intervals[order[k]];
+      f[k] = one_minus_exp_over_x(iv.duration_s / g.tau_s);
+      step[k] = k > 0 ? std::exp(-(iv.start_s - intervals[order[k - 1]].start_s) / g.tau_s) : 0.0;
+      const auto d = static_cast<Eigen::Index>(order[k]);
+      C(d, d) += s2 * gm_variance_factor(iv.duration_s / g.tau_s);
+    }
+    for (std::size_t p = 0; p < order.size(); ++p) {
+      const Interval& first = intervals[order[p]];
+      double decay = 0.0;
+      for (std::size_t q = p + 1; q < order.size(); ++q) {
+        if (q == p + 1) {
+          const double gap =
+              std::max(0.0, intervals[order[q]].start_s - (first.start_s + first.duration_s));
+          decay = std::exp(-gap / g.tau_s);
+        } else {
+          decay *= step[q];
+        }
+        if (decay < 1e-300) break;  // every later dwell is further away
+        const double c = s2 * f[p] * f[q] * decay;
+        const auto u = static_cast<Eigen::Index>(order[p]), v = static_cast<Eigen::Index>(order[q]);
+        C(u, v) += c;
+        C(v, u) += c;
+      }
     }
   }
   return C;

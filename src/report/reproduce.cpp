@@ -33,6 +33,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 void ReproduceOptions::validate() const {
   if (runs < 2 || runs > 100000) throw_option_error("runs", "must be in [2, 100000]");
   if (threads < 0) throw_option_error("threads", "must be >= 0 (0 = all cores)");
+  require_in_range("static_hours", static_hours, 0.5, 240.0);
 }
 
 Coefficients drifted_coefficients(const Coefficients& preset) {
@@ -120,7 +121,7 @@ ReproduceResult run_reproduction(const ReproduceOptions& o, const ReproduceProgr
     constexpr double kAlign_s = 600.0;
     TrajectorySpec spec = trajectory_preset(preset);
     if (preset == "static24h") {
-      spec.segments.front().duration_s = 86400.0 + kAlign_s;  // 24 h after the alignment
+      spec.segments.front().duration_s = o.static_hours * 3600.0 + kAlign_s;  // after alignment
       if (o.quick) spec.rate_hz = 20.0;
     }
     nav::NavigateOptions nav;

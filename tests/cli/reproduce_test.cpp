@@ -1,4 +1,5 @@
 // `fogcal reproduce --quick` end to end: every table parses, every figure is a valid PNG.
+#include <cstdlib>
 #include <fstream>
 
 #include <gtest/gtest.h>
@@ -45,7 +46,11 @@ int count_valid_tables(const std::string& md) {
 
 TEST(CliReproduce, QuickRunWritesAValidReport) {
   const auto d = cli_scratch("reproduce") / "report";
-  const auto r = run_cli("reproduce --quick --seed 7 --out " + d.string());
+  // Under the sanitizers (10-50x slower) the static run is 2 h instead of 24 h.
+  const char* sanitized = std::getenv("FOGCAL_SANITIZED");
+  const std::string hours =
+      sanitized != nullptr && std::string(sanitized) == "1" ? " --static-hours 2" : "";
+  const auto r = run_cli("reproduce --quick --seed 7" + hours + " --out " + d.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const nlohmann::json j = nlohmann::json::parse(slurp(d / "results.json"));
   for (const char* key : {"table3", "figure4", "table5", "table6", "scenario", "seed"}) {

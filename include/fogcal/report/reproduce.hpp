@@ -32,11 +32,12 @@
 namespace fogcal::report {
 
 struct ReproduceOptions {
-  int runs = 100;          ///< Monte Carlo runs for Table 3
-  std::uint64_t seed = 1;  ///< master seed
-  bool quick = false;      ///< 20 runs, 24 h static run at 20 Hz instead of 100 Hz
-  int threads = 0;         ///< 0 = all cores
-  void validate() const;   ///< OptionError naming the field
+  int runs = 100;              ///< Monte Carlo runs for Table 3
+  std::uint64_t seed = 1;      ///< master seed
+  bool quick = false;          ///< 20 runs, 24 h static run at 20 Hz instead of 100 Hz
+  double static_hours = 24.0;  ///< length of the static navigation run (the paper: 24 h)
+  int threads = 0;             ///< 0 = all cores
+  void validate() const;       ///< OptionError naming the field
 };
 
 /// The drift applied to the presets to make the "now" coefficients [choice]: scale factors
