@@ -17,34 +17,122 @@ nlohmann::json read_json(const std::filesystem::path& p) {
   return nlohmann::json::parse(in);
 }
 
-TEST(CliRecalibrate, LeastSquaresJsonHasTheDocumentedKeys) {
+// A coefficients file: the paper's preset with every K multiplied by `k_scale` (data in other
+// units) and Kgz by `kgz_factor` besides.
+std::filesystem::path scaled_truth(const std::filesystem::path& dir, double k_scale,
+                                   double kgz_factor = 1.0, const std::string& name = "truth") {
+  const auto p = dir / (name + ".json");
+  std::ofstream out(p);
+  out.precision(17);
+  out << "{\"Kgx\": " << 643.50373651 * k_scale << ", \"Kgy\": " << 645.62852456 * k_scale
+      << ", \"Kgz\": " << 645.17583651 * k_scale * kgz_factor
+      << ", \"wxo\": 0.01562779, \"wyo\": 0.03213767, \"wzo\": 0.02793626, "
+         "\"Egxy\": 0.00099183, \"Egxz\": 0.00010717, \"Egyx\": -0.00037044, "
+         "\"Egyz\": 0.00014048, \"Egzx\": 0.00010505, \"Egzy\": -0.00041586}\n";
+  return p;
+}
+
+TEST(CliRecalibrate, NoFlagsGivesLeastSquaresWithStdAndBound) {
   const auto d = cli_scratch("recal");
   const auto pos = d / "pos.csv";
   ASSERT_EQ(run_cli("simulate static --seed 9 --out " + pos.string()).exit_code, 0);
   const auto out = d / "lm.json";
-  const auto r = run_cli("recalibrate " + pos.string() + " --method lm --json " + out.string());
+  const auto r = run_cli("recalibrate " + pos.string() + " --json " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("termination: converged"), std::string::npos) << r.output;
   const nlohmann::json j = read_json(out);
-  for (const char* k : {"method", "indicator", "runs", "parameters", "std", "observable",
-                        "evaluations_per_run", "wall_s"}) {
+  for (const char* k : {"method", "unit", "termination", "warnings", "parameters", "std", "bound",
+                        "covariance", "observable", "scale_factor_ppm_vs_preset",
+                        "coefficient_units", "evaluations_per_run", "wall_s"}) {
     EXPECT_TRUE(j.contains(k)) << k;
   }
   EXPECT_EQ(j["method"], "lm");
-  EXPECT_EQ(j["indicator"], "rms");
+  EXPECT_EQ(j["unit"], "counts");
+  EXPECT_EQ(j["termination"], "converged");
   for (const char* c :
        {"Kgx", "Kgy", "Kgz", "wxo", "wyo", "wzo", "Egxy", "Egxz", "Egyx", "Egyz", "Egzx", "Egzy"}) {
     EXPECT_TRUE(j["parameters"][c].is_number()) << c;
+    EXPECT_GT(j["std"][c].get<double>(), 0.0) << c;
+    EXPECT_GT(j["bound"]["coefficients"][c].get<double>(), 0.0) << c;
   }
-  // Not overwritten without --force.
-  const auto again = run_cli("recalibrate " + pos.string() + " --method lm --json " + out.string());
-  EXPECT_NE(again.exit_code, 0);
-  // The result file is accepted as a coefficients file.
+  // The standard deviations are LM's own: at the bound.
+  EXPECT_NEAR(j["std"]["Kgx"].get<double>() / j["bound"]["coefficients"]["Kgx"].get<double>(), 1.0,
+              0.05);
+  // Not overwritten without --force; the result file is a coefficients file.
+  EXPECT_NE(run_cli("recalibrate " + pos.string() + " --json " + out.string()).exit_code, 0);
   EXPECT_EQ(run_cli("inspect " + pos.string() + " --coefficients " + out.string()).exit_code, 0);
+}
+
+TEST(CliRecalibrate, AnyDeclaredUnit) {
+  // The same triad with outputs in deg/h (K ~ 1) and in deg/s (K ~ 1/3600): declared, the
+  // least-squares answer comes back in that unit with its standard deviations.
+  for (const auto& [unit, k] : std::vector<std::pair<std::string, double>>{
+           {"deg/h", 1.0 / 645.0}, {"deg/s", 1.0 / (645.0 * 3600.0)}}) {
+    const auto d = cli_scratch("recalunit");
+    const auto pos = d / "pos.csv";
+    ASSERT_EQ(run_cli("simulate static --seed 4 --truth " + scaled_truth(d, k).string() +
+                      " --out " + pos.string())
+                  .exit_code,
+              0);
+    const auto out = d / "r.json";
+    const auto r =
+        run_cli("recalibrate " + pos.string() + " --gyro-unit " + unit + " --json " + out.string());
+    ASSERT_EQ(r.exit_code, 0) << unit << "\n" << r.output;
+    const nlohmann::json j = read_json(out);
+    EXPECT_EQ(j["unit"], unit);
+    EXPECT_NEAR(j["parameters"]["Kgx"].get<double>(), 643.50373651 * k, 1e-3 * 643.5 * k);
+    EXPECT_NEAR(j["parameters"]["wyo"].get<double>(), 0.032, 0.03);
+    EXPECT_GT(j["std"]["Kgx"].get<double>(), 0.0);
+    EXPECT_NE(j["coefficient_units"]["Kgx"].get<std::string>().find(unit), std::string::npos);
+    // Declared in the wrong unit: an error that says what the data look like.
+    const std::string wrong = unit == "deg/h" ? "deg/s" : "deg/h";
+    const auto bad = run_cli("recalibrate " + pos.string() + " --gyro-unit " + wrong);
+    EXPECT_EQ(bad.exit_code, 1) << bad.output;
+    EXPECT_NE(bad.output.find("look like " + unit), std::string::npos) << bad.output;
+  }
+}
+
+TEST(CliRecalibrate, PresetInOtherUnitsIsAnErrorNamingTheImpliedK) {
+  const auto d = cli_scratch("recalpreset");
+  const auto pos = d / "pos.csv";
+  ASSERT_EQ(run_cli("simulate static --seed 2 --out " + pos.string()).exit_code, 0);
+  const auto r = run_cli("recalibrate " + pos.string() + " --method nafsa --preset " +
+                         scaled_truth(d, 1.0 / 645.0).string());
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("the data imply K = 6"), std::string::npos) << r.output;
+}
+
+TEST(CliRecalibrate, SwarmHeldByItsBoxWarnsAndStrictFails) {
+  // The paper's Table 1 box with a triad whose Kgz drifted by 2000 ppm: 13 x its +-155 ppm
+  // box and 11 x the scale-factor bound of the data, so the data want it far outside the box.
+  const auto d = cli_scratch("recalbox");
+  const auto truth = scaled_truth(d, 1.0);
+  scaled_truth(d, 1.0, 1.002, "now");
+  const auto pos = d / "pos.csv";
+  ASSERT_EQ(run_cli("simulate static --seed 3 --truth " + (d / "now.json").string() + " --out " +
+                    pos.string())
+                .exit_code,
+            0);
+  const std::string cmd = "recalibrate " + pos.string() + " --method nafsa --box paper --preset " +
+                          truth.string() + " --max-cycles 1";
+  const auto r = run_cli(cmd + " --json " + (d / "r.json").string());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("warning: held by the search box"), std::string::npos) << r.output;
+  const nlohmann::json j = read_json(d / "r.json");
+  EXPECT_EQ(j["termination"], "held_by_box");
+  EXPECT_FALSE(j["warnings"].empty());
+  double held = 0.0;  // measured: wzo and Egxz end on their edges (Kgx, Kgy take up the drift)
+  for (const auto& [name, f] : j["box"]["at_bound_fraction"].items()) held += f.get<double>();
+  EXPECT_GE(held, 1.0);
+  // ... and least squares on the same data is far better: said too.
+  EXPECT_NE(r.output.find("worse than least squares"), std::string::npos) << r.output;
+  EXPECT_EQ(run_cli(cmd + " --strict").exit_code, 3);
 }
 
 TEST(CliRecalibrate, RefusesSingleAttitudeAndDuplicatedData) {
   const std::string log = std::string(FOGCAL_SHARED_DIR) + "/data/psins/lasergyro.imu";
-  auto r = run_cli("recalibrate " + log + " --method nafsa");
+  if (!std::filesystem::exists(log)) GTEST_SKIP() << "no ../shared/data (the RLG log)";
+  auto r = run_cli("recalibrate " + log);
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.output.find("undetermined"), std::string::npos) << r.output;
   // Eight attitudes, each three times.
@@ -61,11 +149,11 @@ TEST(CliRecalibrate, RefusesSingleAttitudeAndDuplicatedData) {
                 .exit_code,
             0);
   const auto out = d / "never.json";
-  r = run_cli("recalibrate " + (d / "dup.csv").string() + " --method lm --json " + out.string());
+  r = run_cli("recalibrate " + (d / "dup.csv").string() + " --json " + out.string());
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_FALSE(std::filesystem::exists(out));
   r = run_cli("recalibrate " + (d / "dup.csv").string() + " --method warp");
-  EXPECT_NE(r.exit_code, 0);
+  EXPECT_EQ(r.exit_code, 2);
 }
 
 TEST(CliMcs, SmallStudyWritesTableAndJson) {
