@@ -97,6 +97,13 @@ std::vector<EstimatorInfo> build_registry() {
 
 }  // namespace
 
+EstimatorSettings recalibration_settings() {
+  EstimatorSettings e;
+  e.three_phase.indicator = IndicatorKind::rms;
+  e.three_phase.box = BoxKind::prior;
+  return e;
+}
+
 const std::vector<EstimatorInfo>& estimators() {
   static const std::vector<EstimatorInfo> registry = build_registry();
   return registry;

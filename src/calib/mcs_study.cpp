@@ -16,9 +16,7 @@
 namespace fogcal::calib {
 
 EstimatorSettings McsStudyOptions::default_estimators() {
-  EstimatorSettings e;
-  e.three_phase.box = BoxKind::prior;  // a user's study: the stated prior, not Table 1
-  return e;
+  return recalibration_settings();  // a user's study: rms and the stated prior, not Table 1
 }
 
 Coefficients McsStudyOptions::resolved_truth() const {

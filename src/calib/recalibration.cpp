@@ -45,10 +45,7 @@ std::string coefficient_unit_of(int i, GyroUnit unit) {
 }  // namespace
 
 EstimatorSettings RecalibrationOptions::default_estimators() {
-  EstimatorSettings e;
-  e.three_phase.indicator = IndicatorKind::rms;  // algorithms.md §2: rms for real data
-  e.three_phase.box = BoxKind::prior;
-  return e;
+  return recalibration_settings();
 }
 
 void RecalibrationOptions::validate() const {

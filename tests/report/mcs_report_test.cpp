@@ -26,7 +26,7 @@ TEST(McsReport, JsonTableAndFiguresHaveEveryPart) {
     }
     EXPECT_EQ(j["methods"][m]["parameters"].size(), 12u);
   }
-  EXPECT_EQ(j["indicator"], "sigma");
+  EXPECT_EQ(j["indicator"], "rms");  // a user's study: rms, not the paper's sigma
   const std::string md = table3_markdown(r);
   EXPECT_NE(md.find("std/CRLB"), std::string::npos);
   EXPECT_NE(md.find("Egxy+Egyx"), std::string::npos);

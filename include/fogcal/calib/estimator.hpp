@@ -31,6 +31,11 @@ struct EstimatorSettings {
   TurntableOptions turntable;
 };
 
+/// The settings for real recalibration and for a user's study [choice]: the swarms on the rms
+/// indicator (sigma is ill-posed, algorithms.md §2) inside the stated prior's box; the default
+/// EstimatorSettings{} keep the paper's (sigma, Table 1 box) for the reproduction.
+EstimatorSettings recalibration_settings();
+
 /// What one run of a method returns.
 struct EstimatorOutput {
   Coefficients coefficients;

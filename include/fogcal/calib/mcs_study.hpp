@@ -45,8 +45,9 @@ struct McsStudyOptions {
   TruthMode truth_mode = TruthMode::prior;  ///< where the truth comes from (see the file comment)
   Coefficients truth = Coefficients::paper_preset();  ///< TruthMode::given
   std::vector<std::string> methods = {"nafsa", "oafsa", "safsa", "lm"};
-  /// The methods' settings; three_phase `method` and `seed` are set per method and run, and the
-  /// box defaults to the stated prior here (`three_phase.box`); lm's noise model is the
+  /// The methods' settings; three_phase `method` and `seed` are set per method and run. The
+  /// defaults are those of real recalibration (rms indicator, the stated prior's box); the
+  /// paper's set-up is --truth preset --box paper --indicator sigma. lm's noise model is the
   /// scenario's.
   EstimatorSettings estimators = default_estimators();
   int runs = 100;
