@@ -14,5 +14,6 @@ void register_recalibrate(CLI::App& app);
 void register_mcs(CLI::App& app);
 void register_navigate(CLI::App& app);
 void register_reproduce(CLI::App& app);
+void register_allan(CLI::App& app);
 
 }  // namespace fogcal::cli

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   fogcal::cli::register_mcs(app);
   fogcal::cli::register_navigate(app);
   fogcal::cli::register_reproduce(app);
+  fogcal::cli::register_allan(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

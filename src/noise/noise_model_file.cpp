@@ -157,9 +157,7 @@ json axis_json(const NoiseTerms& t, const Sensor& s) {
   return j;
 }
 
-}  // namespace
-
-ImuNoiseModel noise_model_from_json(const json& j, std::string_view source) {
+ImuNoiseModel parse_model(const json& j, std::string_view source) {
   if (!j.is_object()) throw_input_error(source, 0, "a noise model must be a JSON object");
   ImuNoiseModel m;
   bool have_gyro = false;
@@ -199,6 +197,25 @@ ImuNoiseModel noise_model_from_json(const json& j, std::string_view source) {
   }
   if (!have_gyro) throw_input_error(source, 0, "the key 'gyro' is required");
   return m;
+}
+
+}  // namespace
+
+ImuNoiseModel noise_model_from_json(const json& j, std::string_view source) {
+  if (j.is_object() && j.contains("noise_model")) {
+    // A report embedding its model (`fogcal allan --json`): the model is that member, the
+    // report's other members are not read.
+    return parse_model(j.at("noise_model"), fmt::format("{} (noise_model)", source));
+  }
+  if (j.is_object() && j.contains("axes") && !j.contains("gyro")) {
+    const auto note = j.find("noise_model_note");
+    throw_input_error(
+        source, 0,
+        fmt::format("an Allan report without a noise model{}",
+                    note != j.end() && note->is_string() ? " (" + note->get<std::string>() + ")"
+                                                         : std::string()));
+  }
+  return parse_model(j, source);
 }
 
 ImuNoiseModel read_noise_model(const std::filesystem::path& path) {

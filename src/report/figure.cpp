@@ -1,5 +1,6 @@
 #include "fogcal/report/figure.hpp"
 
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 
@@ -38,70 +39,170 @@ std::string shell_quote(const std::string& s) {
   return out + "'";
 }
 
-}  // namespace
+bool is_image_extension(const fs::path& p) {
+  return p.extension() == ".png" || p.extension() == ".svg";
+}
 
-void write_figure(const Figure& fig, const fs::path& stem, bool force) {
-  fs::path csv = stem, gp = stem, png = stem;
-  csv += ".csv";
-  gp += ".gp";
-  png += ".png";
-  check_output_path(csv, force);
-  check_output_path(gp, force);
-  check_output_path(png, force);
-  if (fig.series.empty()) throw InputError(fmt::format("figure '{}': no series", fig.title));
+std::string number(double v) {
+  return std::isfinite(v) ? fmt::format("{:.10g}", v) : std::string();
+}
 
-  // CSV: one x,y column pair per series, rows padded with empty fields.
-  std::size_t rows = 0;
-  std::string text;
-  for (std::size_t s = 0; s < fig.series.size(); ++s) {
-    const Series& ser = fig.series[s];
-    if (ser.x.size() != ser.y.size()) {
-      throw InputError(fmt::format("figure '{}': series '{}' has {} x and {} y values", fig.title,
-                                   ser.name, ser.x.size(), ser.y.size()));
+// The CSV columns of one panel: appends the header names and returns, per series, its first
+// 1-based column.
+struct PanelColumns {
+  std::vector<int> first;
+};
+
+void check_series(const Figure& fig, const Series& s) {
+  if (s.is_band()) {
+    if (s.y_low.size() != s.x.size() || s.y_high.size() != s.x.size()) {
+      throw InputError(fmt::format("figure '{}': band '{}' has {} x, {} y_low and {} y_high values",
+                                   fig.title, s.name, s.x.size(), s.y_low.size(), s.y_high.size()));
     }
-    rows = std::max(rows, ser.x.size());
-    text += fmt::format("{}{}:x,{}:y", s ? "," : "", ser.name, ser.name);
+  } else if (s.x.size() != s.y.size()) {
+    throw InputError(fmt::format("figure '{}': series '{}' has {} x and {} y values", fig.title,
+                                 s.name, s.x.size(), s.y.size()));
   }
-  text += "\n";
+}
+
+// One CSV for all panels: per series its columns, rows padded with empty fields.
+std::string csv_text(const std::vector<const Figure*>& panels, bool prefix,
+                     std::vector<PanelColumns>* columns) {
+  struct Column {
+    const std::vector<double>* values;
+  };
+  std::vector<Column> cols;
+  std::string header;
+  for (std::size_t p = 0; p < panels.size(); ++p) {
+    const Figure& fig = *panels[p];
+    PanelColumns pc;
+    for (const Series& s : fig.series) {
+      check_series(fig, s);
+      const std::string name = prefix ? fmt::format("p{}.{}", p + 1, s.name) : s.name;
+      pc.first.push_back(static_cast<int>(cols.size()) + 1);
+      auto add = [&](const std::vector<double>& v, const char* suffix) {
+        header += fmt::format("{}{}:{}", cols.empty() ? "" : ",", name, suffix);
+        cols.push_back({&v});
+      };
+      add(s.x, "x");
+      if (s.is_band()) {
+        add(s.y_low, "y_low");
+        add(s.y_high, "y_high");
+      } else {
+        add(s.y, "y");
+      }
+    }
+    columns->push_back(std::move(pc));
+  }
+  std::size_t rows = 0;
+  for (const Column& c : cols) rows = std::max(rows, c.values->size());
+  std::string text = header + "\n";
   for (std::size_t r = 0; r < rows; ++r) {
-    for (std::size_t s = 0; s < fig.series.size(); ++s) {
-      const Series& ser = fig.series[s];
-      if (s) text += ",";
-      if (r < ser.x.size())
-        text += fmt::format("{:.10g},{:.10g}", ser.x[r], ser.y[r]);
-      else
-        text += ",";
+    for (std::size_t c = 0; c < cols.size(); ++c) {
+      if (c) text += ",";
+      if (r < cols[c].values->size()) text += number((*cols[c].values)[r]);
     }
     text += "\n";
   }
-  write_text_file(csv, text, force);
+  return text;
+}
 
+std::string range(double lo, double hi) {
+  return fmt::format("[{}:{}]", std::isfinite(lo) ? fmt::format("{:.10g}", lo) : "*",
+                     std::isfinite(hi) ? fmt::format("{:.10g}", hi) : "*");
+}
+
+// The settings and the plot command of one panel.
+std::string panel_script(const Figure& fig, const PanelColumns& pc, const std::string& csv_name) {
   std::string script;
-  script += fmt::format("set terminal pngcairo size {},{} enhanced font 'Sans,10'\n", fig.width_px,
-                        fig.height_px);
-  script += fmt::format("set output {}\n", quote(png.filename().string()));
-  script += "set datafile separator ','\nset key outside right top\nset grid\n";
+  script += fmt::format("set key {}\nset grid\n", fig.key);
   script += fmt::format("set title {}\nset xlabel {}\nset ylabel {}\n", quote(fig.title),
                         quote(fig.xlabel), quote(fig.ylabel));
+  if (fig.log_x) script += "set logscale x\nset format x '10^{%L}'\n";
   if (fig.log_y) script += "set logscale y\nset format y '10^{%L}'\n";
   if (fig.equal_axes) script += "set size ratio -1\n";
+  if (std::isfinite(fig.x_min) || std::isfinite(fig.x_max)) {
+    script += fmt::format("set xrange {}\n", range(fig.x_min, fig.x_max));
+  }
+  if (std::isfinite(fig.y_min) || std::isfinite(fig.y_max)) {
+    script += fmt::format("set yrange {}\n", range(fig.y_min, fig.y_max));
+  }
+  for (std::size_t i = 0; i < fig.labels.size(); ++i) {
+    const Label& l = fig.labels[i];
+    if (!std::isfinite(l.x) || !std::isfinite(l.y)) continue;
+    script += fmt::format(
+        "set label {} {} at {}{:.10g},{}{:.10g} {}{} offset {:.3g},{:.3g} front\n", i + 1,
+        quote(l.text), l.graph ? "graph " : "", l.x, l.graph ? "graph " : "", l.y, l.align,
+        l.color.empty() ? "" : fmt::format(" tc rgb '{}'", l.color), l.dx_char, l.dy_char);
+  }
   for (const auto& c : fig.extra_commands) script += c + "\n";
   script += "plot ";
   for (std::size_t s = 0; s < fig.series.size(); ++s) {
-    script += fmt::format("{}{} using {}:{} skip 1 with {} lw 1.5 title {}", s ? ", \\\n     " : "",
-                          quote(csv.filename().string()), 2 * s + 1, 2 * s + 2, fig.series[s].style,
-                          quote(fig.series[s].name));
+    const Series& ser = fig.series[s];
+    const int c = pc.first[s];
+    const std::string colour = ser.color.empty() ? "" : fmt::format(" lc rgb '{}'", ser.color);
+    const std::string title = ser.in_key ? "title " + quote(ser.name) : std::string("notitle");
+    std::string with;
+    if (ser.is_band()) {
+      with = fmt::format("{}:{}:{} skip 1 with filledcurves fs transparent solid {:.3g} noborder{}",
+                         c, c + 1, c + 2, ser.fill_opacity, colour);
+    } else {
+      with = fmt::format("{}:{} skip 1 with {} lw {:.3g}", c, c + 1, ser.style, ser.line_width);
+      if (ser.dash > 0) with += fmt::format(" dt {}", ser.dash);
+      if (ser.point_type > 0) with += fmt::format(" pt {}", ser.point_type);
+      if (ser.point_size > 0.0) with += fmt::format(" ps {:.3g}", ser.point_size);
+      with += colour;
+    }
+    script += fmt::format("{}{} using {} {}", s ? ", \\\n     " : "", quote(csv_name), with, title);
   }
   script += "\n";
-  write_text_file(gp, script, force);
+  return script;
+}
 
-  const fs::path dir = stem.parent_path().empty() ? fs::path(".") : stem.parent_path();
-  const std::string cmd =
-      fmt::format("cd {} && gnuplot {} 2> {}.err", shell_quote(dir.string()),
-                  shell_quote(gp.filename().string()), shell_quote(png.filename().string()));
-  const int rc = std::system(cmd.c_str());
-  fs::path err = png;
+void write_panels(const std::vector<const Figure*>& panels, const std::string& page_title,
+                  int columns, int width_px, int height_px, const fs::path& path, bool force) {
+  const FigureFiles files = figure_files(path);
+  check_output_path(files.csv, force);
+  check_output_path(files.script, force);
+  check_output_path(files.image, force);
+  for (const Figure* f : panels) {
+    if (f->series.empty()) throw InputError(fmt::format("figure '{}': no series", f->title));
+  }
+  const bool multiplot = panels.size() > 1;
+  std::vector<PanelColumns> cols;
+  write_text_file(files.csv, csv_text(panels, multiplot, &cols), force);
+
+  const std::string csv_name = files.csv.filename().string();
+  std::string script;
+  const bool svg = files.image.extension() == ".svg";
+  script += fmt::format("set terminal {} size {},{} enhanced font 'Sans,10'{}\n",
+                        svg ? "svg" : "pngcairo", width_px, height_px,
+                        svg ? " background rgb 'white'" : "");
+  script += fmt::format("set output {}\n", quote(files.image.filename().string()));
+  script += "set datafile separator ','\n";
+  if (multiplot) {
+    const int c = std::max(1, columns);
+    const int r = (static_cast<int>(panels.size()) + c - 1) / c;
+    script += fmt::format("set multiplot layout {},{}{}\n", r, c,
+                          page_title.empty() ? "" : " title " + quote(page_title));
+  }
+  for (std::size_t p = 0; p < panels.size(); ++p) {
+    if (p > 0) {
+      // Back to the defaults between panels (reset keeps the terminal and the output).
+      script += "reset\nset datafile separator ','\n";
+    }
+    script += panel_script(*panels[p], cols[p], csv_name);
+  }
+  if (multiplot) script += "unset multiplot\n";
+  write_text_file(files.script, script, force);
+
+  const fs::path dir = path.parent_path().empty() ? fs::path(".") : path.parent_path();
+  fs::path err = files.image;
   err += ".err";
+  const std::string cmd = fmt::format("cd {} && gnuplot {} 2> {}", shell_quote(dir.string()),
+                                      shell_quote(files.script.filename().string()),
+                                      shell_quote(err.filename().string()));
+  const int rc = std::system(cmd.c_str());
   std::string err_text;
   std::error_code ec;
   if (fs::exists(err, ec)) {
@@ -109,10 +210,45 @@ void write_figure(const Figure& fig, const fs::path& stem, bool force) {
     std::getline(in, err_text, '\0');
     fs::remove(err, ec);
   }
-  if (rc != 0 || !fs::exists(png, ec)) {
+  if (rc != 0 || !fs::exists(files.image, ec)) {
     throw InputError(fmt::format("{}: gnuplot failed (is gnuplot installed? `make deps`): {}",
-                                 png.string(), err_text));
+                                 files.image.string(), err_text));
   }
+}
+
+}  // namespace
+
+FigureFiles figure_files(const fs::path& path) {
+  fs::path stem = path;
+  FigureFiles f;
+  if (is_image_extension(path)) {
+    stem.replace_extension();
+    f.image = path;
+  } else {
+    f.image = path;
+    f.image += ".png";
+  }
+  f.csv = stem;
+  f.csv += ".csv";
+  f.script = stem;
+  f.script += ".gp";
+  return f;
+}
+
+void write_figure(const Figure& fig, const fs::path& path, bool force) {
+  write_panels({&fig}, "", 1, fig.width_px, fig.height_px, path, force);
+}
+
+void write_figure(const FigurePage& page, const fs::path& path, bool force) {
+  if (page.panels.empty()) throw InputError(fmt::format("figure page '{}': no panels", page.title));
+  std::vector<const Figure*> panels;
+  for (const Figure& f : page.panels) panels.push_back(&f);
+  const int columns = std::max(1, page.columns);
+  const int rows = (static_cast<int>(panels.size()) + columns - 1) / columns;
+  int width = page.width_px, height = page.height_px;
+  if (width <= 0) width = page.panels.front().width_px * columns;
+  if (height <= 0) height = page.panels.front().height_px * rows;
+  write_panels(panels, page.title, columns, width, height, path, force);
 }
 
 }  // namespace fogcal::report

@@ -14,6 +14,10 @@
 /// gauss_markov_dph / gauss_markov_ug (sigma) with gauss_markov_tau_s. Absent keys are 0.
 /// Instead of the three axis objects a sensor object may give the keys once for all axes:
 /// {"gyro": {"arw_deg_rth": 0.0005, "bias_instability_dph": 0.005}}.
+/// The report of `fogcal allan --json` is a model file too: an object with a `noise_model`
+/// member is read from that member (in the form above), its other members ignored; an Allan
+/// report without one (gyro in output units, or not all gyro axes analysed) is refused with
+/// the report's `noise_model_note`.
 /// Errors (InputError, "file: ..."): unknown keys (named with their path), a sensor object
 /// mixing both forms or missing an axis, values that are not numbers, negative or not finite
 /// (named "gyro.gx.arw_deg_rth").

@@ -1,37 +1,105 @@
 /// @file
-/// Figures as PNG through gnuplot, each written beside the CSV behind it. A `Figure` holds
-/// named series (x, y columns); `write_figure` writes `<stem>.csv`, `<stem>.gp` and runs
-/// gnuplot to make `<stem>.png`. Throws InputError when gnuplot is missing or fails.
+/// Figures through gnuplot, each written beside the CSV behind it. A `Figure` holds named
+/// series (x, y columns; a band holds x, y_low, y_high), text labels and axis settings; a
+/// `FigurePage` stacks several figures as panels of one image (gnuplot multiplot).
+/// `write_figure` writes `<stem>.csv`, `<stem>.gp` and runs gnuplot to make the image:
+/// `<stem>.png`, or the path itself when it ends in `.png` or `.svg` (the terminal follows the
+/// extension: pngcairo or svg). Throws InputError when gnuplot is missing or fails.
+///
+/// Series kinds:
+///   lines / points / linespoints   y(x); `color`, `dash`, `line_width`, `point_type`,
+///                                  `point_size` as gnuplot lc/dt/lw/pt/ps
+///   band                           y_low..y_high filled (gnuplot filledcurves, transparent
+///                                  fill of `fill_opacity`); y is not used
+/// Non-finite values are written as empty CSV fields (gnuplot skips them).
 #pragma once
 
+#include <array>
 #include <filesystem>
+#include <limits>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace fogcal::report {
+
+/// The Okabe-Ito colour-blind-safe palette: black, orange, sky blue, bluish green, yellow,
+/// blue, vermillion, reddish purple.
+inline constexpr std::array<std::string_view, 8> kOkabeIto = {
+    "#000000", "#E69F00", "#56B4E9", "#009E73", "#F0E442", "#0072B2", "#D55E00", "#CC79A7"};
 
 struct Series {
   std::string name;
   std::vector<double> x;
   std::vector<double> y;
   std::string style = "lines";  ///< gnuplot style: lines, points, linespoints
+  /// A band when both are given (each as long as x): the area between them, filled.
+  std::vector<double> y_low, y_high;
+  std::string color;  ///< "#RRGGBB"; empty: gnuplot's own sequence
+  int dash = 0;       ///< gnuplot dashtype; 0 = solid
+  double line_width = 1.5;
+  int point_type = 0;          ///< gnuplot pointtype of points / linespoints; 0: gnuplot's choice
+  double point_size = 0.0;     ///< 0: gnuplot's default
+  double fill_opacity = 0.25;  ///< band fill, 0..1
+  bool in_key = true;          ///< false: drawn without a legend entry
+
+  bool is_band() const { return !y_low.empty() || !y_high.empty(); }
+};
+
+/// Text placed at (x, y): in the axes' coordinates, or with `graph` in fractions of the plot
+/// area (0..1, gnuplot's graph coordinates).
+struct Label {
+  std::string text;
+  double x = 0.0;
+  double y = 0.0;
+  std::string color;           ///< "#RRGGBB"; empty: black
+  std::string align = "left";  ///< left, center, right
+  double dx_char = 0.0;        ///< offset in character widths / heights
+  double dy_char = 0.0;
+  bool graph = false;
 };
 
 struct Figure {
   std::string title;
   std::string xlabel;
   std::string ylabel;
+  bool log_x = false;
   bool log_y = false;
   bool equal_axes = false;  ///< same scale on both axes (trajectories)
+  /// Axis ranges; NaN = chosen by gnuplot.
+  double x_min = std::numeric_limits<double>::quiet_NaN();
+  double x_max = std::numeric_limits<double>::quiet_NaN();
+  double y_min = std::numeric_limits<double>::quiet_NaN();
+  double y_max = std::numeric_limits<double>::quiet_NaN();
+  std::string key = "outside right top";  ///< gnuplot `set key` arguments
   int width_px = 900;
   int height_px = 600;
   std::vector<Series> series;
+  std::vector<Label> labels;
   std::vector<std::string> extra_commands;  ///< raw gnuplot lines (e.g. arrows), optional
 };
 
-/// Writes stem.csv (columns series:x,series:y per series), stem.gp and stem.png.
-/// Refuses to overwrite existing files unless `force`.
-void write_figure(const Figure& fig, const std::filesystem::path& stem, bool force);
+/// Several figures on one image, `columns` per row (gnuplot multiplot). The image size is
+/// width_px x height_px; 0 takes the first panel's width and the sum of the rows' heights.
+struct FigurePage {
+  std::string title;
+  std::vector<Figure> panels;
+  int columns = 1;
+  int width_px = 0;
+  int height_px = 0;
+};
+
+/// The three files of a figure written for `path` (see the file comment).
+struct FigureFiles {
+  std::filesystem::path csv, script, image;
+};
+FigureFiles figure_files(const std::filesystem::path& path);
+
+/// Writes stem.csv (columns series:x,series:y per series; a band series:x,series:y_low,
+/// series:y_high; panels prefixed "p<i>."), stem.gp and the image (figure_files). Refuses to
+/// overwrite existing files unless `force`.
+void write_figure(const Figure& fig, const std::filesystem::path& path, bool force);
+void write_figure(const FigurePage& page, const std::filesystem::path& path, bool force);
 
 /// True when a usable `gnuplot` is on PATH.
 bool gnuplot_available();

@@ -1,0 +1,251 @@
+#include "fogcal/report/allan_input.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "fogcal/core/error.hpp"
+#include "fogcal/io/imu_log.hpp"
+#include "fogcal/io/imu_reader.hpp"
+#include "fogcal/io/samples_csv.hpp"
+#include "fogcal/model/fog_model.hpp"
+
+namespace fogcal::report {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr std::string_view kSamplesCsv = "samples-csv";
+constexpr std::string_view kOutputUnitsNote =
+    "gyro outputs are raw counts and no --coefficients were given: the gyro Allan deviation and "
+    "its N, B, K are in output units (per sample rate), not deg/h; deg/h figures need the scale "
+    "factors (--coefficients C.json)";
+
+// The first line that is not blank and not a '#' comment.
+std::string first_data_line(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw_input_error(path.string(), 0, "no such file or not readable");
+  std::string line;
+  for (int i = 0; i < 1000 && std::getline(in, line); ++i) {
+    const std::size_t first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos || line[first] == '#') continue;
+    return line.substr(first);
+  }
+  return "";
+}
+
+bool looks_like_samples_csv(const fs::path& path) {
+  const std::string ext = path.extension().string();
+  if (ext == ".imu" || ext == ".bin" || ext == ".bin32" || ext == ".bin64") return false;
+  return first_data_line(path).rfind("t,Ngx", 0) == 0;
+}
+
+// An upper bound of the number of samples, to reserve the series once: exact for the binary
+// formats (records of 7 values), the line count for text (header and comment lines included).
+std::size_t sample_bound(const fs::path& path, ImuFormat format) {
+  std::error_code ec;
+  const auto size = static_cast<std::size_t>(fs::file_size(path, ec));
+  if (ec) return 0;
+  if (format == ImuFormat::psins_bin32) return size / 28;
+  if (format == ImuFormat::psins_bin64) return size / 56;
+  std::ifstream in(path, std::ios::binary);
+  std::size_t lines = 1;
+  std::vector<char> buf(std::size_t{1} << 20);
+  while (in) {
+    in.read(buf.data(), static_cast<std::streamsize>(buf.size()));
+    const auto got = static_cast<std::size_t>(in.gcount());
+    lines += static_cast<std::size_t>(std::count(buf.data(), buf.data() + got, '\n'));
+  }
+  return lines;
+}
+
+// Collects converted samples into the per-axis series, with the time-window selection, the
+// uniform-step check and the finiteness check.
+class SeriesBuilder {
+ public:
+  SeriesBuilder(AllanInput& in, const AllanInputOptions& o, std::array<bool, kAllanAxes> keep)
+      : in_(in), o_(o), keep_(keep) {}
+
+  void reserve(std::size_t n) {
+    for (int a = 0; a < kAllanAxes; ++a) {
+      if (keep_[static_cast<std::size_t>(a)]) in_.rate[static_cast<std::size_t>(a)].reserve(n);
+    }
+  }
+
+  // Sample with end-of-interval time stamp t (the `index`-th of the file, 0-based).
+  void add(std::size_t index, double t, const Eigen::Vector3d& w, const Eigen::Vector3d& acc) {
+    const double dt = in_.dt_s;
+    const double t_begin = t - dt;
+    // The interval must lie inside [start_s, end_s] (half a sample of tolerance for rounding).
+    if (t_begin < o_.start_s - 0.5 * dt || t > o_.end_s + 0.5 * dt) return;
+    if (in_.samples == 0) {
+      in_.t_begin_s = t_begin;
+    } else {
+      const double step = t - prev_t_;
+      if (!(std::abs(step - dt) <= o_.max_step_deviation * dt)) {
+        throw_input_error(
+            in_.source, 0,
+            fmt::format("sample {} (t = {:.10g} s): time step {:.6g} s from the previous sample "
+                        "is not the sample interval {:.6g} s (+-{:g} %): the Allan deviation "
+                        "needs a uniformly sampled series without gaps; analyse a uniform part "
+                        "with --start/--end",
+                        index + 1, t, step, dt, 100.0 * o_.max_step_deviation));
+      }
+    }
+    prev_t_ = t;
+    for (int a = 0; a < kAllanAxes; ++a) {
+      const auto ai = static_cast<std::size_t>(a);
+      if (!keep_[ai]) continue;
+      const double v = a < 3 ? w[a] : acc[a - 3];
+      if (!std::isfinite(v)) {
+        throw_input_error(in_.source, 0,
+                          fmt::format("sample {} (t = {:.10g} s): the {} rate is not finite ({})",
+                                      index + 1, t, to_string(static_cast<AllanAxis>(a)), v));
+      }
+      in_.rate[ai].push_back(v);
+    }
+    ++in_.samples;
+  }
+
+ private:
+  AllanInput& in_;
+  const AllanInputOptions& o_;
+  std::array<bool, kAllanAxes> keep_;
+  double prev_t_ = 0.0;
+};
+
+// Which axes to read: the analysed ones and the gyro axes the static check looks at (the
+// analysed gyro axes, or all three when only accelerometers are analysed).
+std::array<bool, kAllanAxes> axes_to_read(const std::array<bool, kAllanAxes>& analysed) {
+  std::array<bool, kAllanAxes> keep = analysed;
+  if (!analysed[0] && !analysed[1] && !analysed[2]) keep[0] = keep[1] = keep[2] = true;
+  return keep;
+}
+
+void select_axes(AllanInput& in, const AllanInputOptions& o) {
+  in.analysed = o.axes;
+  if (!in.has_accel) {
+    for (int a = 3; a < kAllanAxes; ++a) {
+      if (o.axes[static_cast<std::size_t>(a)] && o.axes_explicit) {
+        throw_input_error(in.source, 0,
+                          fmt::format("axis {} was asked for but the log has no accelerometer data",
+                                      to_string(static_cast<AllanAxis>(a))));
+      }
+      in.analysed[static_cast<std::size_t>(a)] = false;
+    }
+  }
+}
+
+void read_samples(const fs::path& path, const AllanInputOptions& o, AllanInput& in) {
+  SampleLog log = read_samples_csv(path);
+  in.source = log.source;
+  in.format = std::string(kSamplesCsv);
+  in.raw_gyro_unit = "output units";
+  in.has_accel = log.accel.has_value();
+  select_axes(in, o);
+  // Nominal interval: the median time step (the uniform-step check then finds any gap).
+  std::vector<double> steps;
+  steps.reserve(log.size() - 1);
+  for (std::size_t k = 1; k < log.size(); ++k) steps.push_back(log.t_s[k] - log.t_s[k - 1]);
+  std::nth_element(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(steps.size() / 2),
+                   steps.end());
+  in.dt_s = steps[steps.size() / 2];
+  std::vector<double>().swap(steps);
+  in.gyro_dph = o.coefficients.has_value();
+  in.compensated = o.coefficients.has_value();
+  SeriesBuilder b(in, o, axes_to_read(in.analysed));
+  b.reserve(log.size());
+  for (std::size_t k = 0; k < log.size(); ++k) {
+    const auto r = static_cast<Eigen::Index>(k);
+    Eigen::Vector3d w = log.N.row(r).transpose();
+    if (o.coefficients) w = compensate(*o.coefficients, w);
+    const Eigen::Vector3d a =
+        log.accel ? Eigen::Vector3d(log.accel->row(r).transpose()) : Eigen::Vector3d::Zero();
+    b.add(k, log.t_s[k], w, a);
+  }
+}
+
+void read_imu(const fs::path& path, ImuFormat format, const AllanInputOptions& o, AllanInput& in) {
+  if (format == ImuFormat::automatic) format = detect_imu_format(path);
+  const std::unique_ptr<ImuReader> reader = open_imu_reader(path, format);
+  const ImuHeader& h = reader->header();
+  in.source = h.source;
+  in.format = std::string(enum_name(kImuFormatNames, format));
+  in.raw_gyro_unit = std::string(to_string(h.gyro_unit));
+  if (h.kind == ImuKind::increment) in.raw_gyro_unit += " increments";
+  in.has_accel = h.has_accel;
+  in.dt_s = h.dt_s;
+  select_axes(in, o);
+  const bool counts = h.gyro_unit == GyroUnit::counts;
+  in.gyro_dph = !counts || o.coefficients.has_value();
+  in.compensated = o.coefficients.has_value();
+  SeriesBuilder b(in, o, axes_to_read(in.analysed));
+  b.reserve(sample_bound(path, format));
+  ImuChunk chunk;
+  std::size_t index = 0;
+  const double dt = in.dt_s;
+  while (reader->read(chunk, kImuChunkSamples)) {
+    for (std::size_t k = 0; k < chunk.size(); ++k, ++index) {
+      const auto c = static_cast<Eigen::Index>(k);
+      Eigen::Vector3d w = gyro_model_rate(h, chunk.gyro.col(c), dt);
+      if (o.coefficients) w = compensate(*o.coefficients, w);
+      const Eigen::Vector3d a =
+          h.has_accel ? Eigen::Vector3d(accel_increment_mps(h, chunk.accel.col(c), dt) / dt)
+                      : Eigen::Vector3d::Zero();
+      b.add(index, chunk.t_s[k], w, a);
+    }
+  }
+}
+
+}  // namespace
+
+std::string allan_format_choices() {
+  return enum_choices(kImuFormatNames) + " | " + std::string(kSamplesCsv);
+}
+
+void AllanInputOptions::validate() const {
+  bool known = format == kSamplesCsv;
+  for (const auto& e : kImuFormatNames) known |= format == e.name;
+  if (!known) throw_unknown_name("--format", format, allan_format_choices());
+  if (std::isnan(start_s) || std::isnan(end_s) || !(end_s > start_s)) {
+    throw_option_error("allan.start_s",
+                       fmt::format("the window [{}, {}] s is empty", start_s, end_s));
+  }
+  require_in_range("allan.max_step_deviation", max_step_deviation, 0.0, 0.5);
+  if (std::none_of(axes.begin(), axes.end(), [](bool b) { return b; })) {
+    throw_option_error("allan.axes", "no axis selected");
+  }
+  if (coefficients) coefficients->validate(coefficients_source);
+}
+
+AllanInput read_allan_input(const fs::path& path, const AllanInputOptions& o) {
+  o.validate();
+  AllanInput in;
+  in.source = path.string();
+  in.coefficients_source = o.coefficients_source;
+  if (o.format == kSamplesCsv || (o.format == "auto" && looks_like_samples_csv(path))) {
+    read_samples(path, o, in);
+  } else {
+    read_imu(path, parse_enum(kImuFormatNames, o.format, "--format"), o, in);
+  }
+  in.duration_s = static_cast<double>(in.samples) * in.dt_s;
+  if (in.samples == 0) {
+    throw_input_error(
+        in.source, 0,
+        fmt::format("no samples in the time window [{:.10g}, {:.10g}] s", o.start_s, o.end_s));
+  }
+  if (!in.gyro_dph) {
+    in.notes.emplace_back(kOutputUnitsNote);
+  } else if (in.compensated) {
+    in.notes.push_back(fmt::format(
+        "gyro outputs compensated to deg/h with {}",
+        in.coefficients_source.empty() ? std::string("coefficients") : in.coefficients_source));
+  }
+  return in;
+}
+
+}  // namespace fogcal::report
