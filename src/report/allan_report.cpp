@@ -719,9 +719,10 @@ FigurePage allan_figure(const AllanReport& r) {
         marks.x.push_back(c.tau_s[imin]);
         marks.y.push_back(c.adev[imin] * ds);
         f.labels.push_back({"B", c.tau_s[imin], c.adev[imin] * ds, colour, "left", 0.8, 0.0});
-        listed += fmt::format("{}B = σ_{{min}}/0.664 = {:.3g} {} (▲ at the minimum)",
-                              listed.empty() ? "" : ", ", x.fit.read_offs.flicker * u.term[2].scale,
-                              u.term[2].unit_text);
+        // Without a fitted flicker term the minimum is only a bound on B.
+        listed += fmt::format("{}B {} σ_{{min}}/0.664 = {:.3g} {} (▲ at the minimum)",
+                              listed.empty() ? "" : ", ", x.fit.term[2].included ? "=" : "≤",
+                              x.fit.read_offs.flicker * u.term[2].scale, u.term[2].unit_text);
       }
       if (!listed.empty()) {
         if (!x.consistency.consistent) listed += " — the fit does not describe this curve";

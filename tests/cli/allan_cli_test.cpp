@@ -1,6 +1,7 @@
 // `fogcal allan` end to end: simulated logs of known noise, bad inputs, the real RLG log.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -137,12 +138,15 @@ TEST_F(CliAllan, GivesBackTheSimulatedArwAndBiasInstability) {
     EXPECT_LE(std::abs(b - kB), 3.0 * b_sd) << a << " B " << b << " +- " << b_sd;
     EXPECT_LT(n_sd, 0.1 * kArw) << a;
     EXPECT_LT(b_sd, 0.3 * kB) << a;
+    std::printf("%s: N %.5f +- %.5f deg/sqrt(h) (truth %.3f), B %.4f +- %.4f deg/h (truth %.2f)\n",
+                a, n, n_sd, kArw, b, b_sd, kB);
   }
   for (const char* a : {"ax", "ay", "az"}) {
     const json& f = j["axes"][a]["fit"];
     const double n = f["vrw_ug_rthz"], n_sd = f["vrw_ug_rthz_std"];
     EXPECT_LE(std::abs(n - kVrw), 3.0 * n_sd) << a << " VRW " << n << " +- " << n_sd;
     EXPECT_LT(n_sd, 0.1 * kVrw) << a;
+    std::printf("%s: VRW %.3f +- %.3f ug/sqrt(Hz) (truth %.0f)\n", a, n, n_sd, kVrw);
   }
   // Text: one line per axis with N, B in datasheet units and what the slopes say.
   const std::string& out = run_->output;
