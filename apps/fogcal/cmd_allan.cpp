@@ -1,5 +1,6 @@
 // fogcal allan: noise identification from a static log -- Allan deviation with confidence
 // intervals, the 5-term fit with bootstrap errors, JSON (a noise model file too), CSV, plot.
+#include <charconv>
 #include <filesystem>
 #include <memory>
 #include <set>
@@ -112,6 +113,15 @@ void run(const AllanArgs& a) {
   o.static_check.threshold_sigma = a.static_threshold;
   o.fit_tau_min_s = a.fit_tau_min_s;
   o.fit_tau_max_s = a.fit_tau_max_s;
+  if (!(o.fit_tau_max_s > o.fit_tau_min_s)) {
+    throw_option_error(
+        "--fit-tau-min/--fit-tau-max",
+        fmt::format("the fit range [{}, {}] s is empty", a.fit_tau_min_s, a.fit_tau_max_s));
+  }
+  if (!(a.end_s > a.start_s)) {
+    throw_option_error("--start/--end",
+                       fmt::format("the window [{}, {}] s is empty", a.start_s, a.end_s));
+  }
   o.validate();
 
   report::AllanInput input = report::read_allan_input(a.file, in);
@@ -175,15 +185,27 @@ void register_allan(CLI::App& app) {
   sub->add_option("--end", args->end_s, "Analyse up to this time stamp (s, the log's time)");
   sub->add_option("--bootstrap", args->bootstrap,
                   "Bootstrap replicates of the fit's errors (0 = naive errors, too small; >= 10)")
+      ->check(CLI::Validator(
+          [](const std::string& s) {
+            int r = -1;
+            const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), r);
+            const bool ok = ec == std::errc() && end == s.data() + s.size() &&
+                            (r == 0 || (r >= 10 && r <= 10000));
+            return ok ? std::string() : "'" + s + "' must be 0 or an integer in 10..10000";
+          },
+          "0 or 10..10000"))
       ->default_str("40");
   sub->add_option("--static-window", args->static_window_s,
                   "Window of the static check, s (shortened to give >= 10 windows)")
+      ->check(CLI::PositiveNumber)
       ->default_str("10");
   sub->add_option("--static-threshold", args->static_threshold,
                   "Static check: a window departs beyond this many robust spreads")
+      ->check(CLI::Range(1.0, 1e6))
       ->default_str("8");
   sub->add_option("--fit-tau-min", args->fit_tau_min_s,
-                  "Fit only tau >= this (s): leave out what the power-law model does not describe");
+                  "Fit only tau >= this (s): leave out what the power-law model does not describe")
+      ->check(CLI::NonNegativeNumber);
   sub->add_option("--fit-tau-max", args->fit_tau_max_s, "Fit only tau <= this (s)");
   sub->add_option("--json", args->json, "Write the report as JSON (also a --noise model file)");
   sub->add_option("--csv", args->csv, "Write axis,tau_s,adev,ci_low,ci_high,edf rows");

@@ -245,8 +245,8 @@ void AllanReportOptions::validate() const {
   static_check.validate();
   if (std::isnan(fit_tau_min_s) || std::isnan(fit_tau_max_s) || fit_tau_min_s < 0.0 ||
       !(fit_tau_max_s > fit_tau_min_s)) {
-    throw_option_error("--fit-tau", fmt::format("the fit range [{}, {}] s is empty", fit_tau_min_s,
-                                                fit_tau_max_s));
+    throw_option_error("report.fit_tau_min_s", fmt::format("the fit range [{}, {}] s is empty",
+                                                           fit_tau_min_s, fit_tau_max_s));
   }
 }
 
@@ -303,12 +303,12 @@ AllanReport analyse_allan(AllanInput in, const AllanReportOptions& o) {
       ar.curve = noise::allan_deviation(in.rate[ai], in.dt_s, o.allan);
       std::vector<double>().swap(in.rate[ai]);
       const noise::AllanCurve fitted = sub_curve(ar.curve, o.fit_tau_min_s, o.fit_tau_max_s);
-      if (fitted.size() < 3) {
-        throw_option_error("--fit-tau",
-                           fmt::format("{} of the {} tau values ({:.3g}-{:.3g} s) lie in the fit "
-                                       "range [{:.3g}, {:.3g}] s; at least 3 are needed",
-                                       fitted.size(), ar.curve.size(), ar.curve.tau_s.front(),
-                                       ar.curve.tau_s.back(), o.fit_tau_min_s, o.fit_tau_max_s));
+      if (fitted.size() < 3) {  // the catch below names the file and the axis
+        throw InputError(
+            fmt::format("{} of the {} tau values ({:.3g}-{:.3g} s) lie in the fit range "
+                        "[{:.3g}, {:.3g}] s (--fit-tau-min/--fit-tau-max); at least 3 are needed",
+                        fitted.size(), ar.curve.size(), ar.curve.tau_s.front(),
+                        ar.curve.tau_s.back(), o.fit_tau_min_s, o.fit_tau_max_s));
       }
       ar.fit = noise::fit_allan_curve(fitted, fo);
       ar.fit_tau_from_s = fitted.tau_s.front();

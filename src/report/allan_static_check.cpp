@@ -87,8 +87,8 @@ StaticCheckResult check_static(const AllanInput& in, const StaticCheckOptions& o
     const std::vector<double>& y = in.rate[a];
     if (y.size() != in.samples) {
       throw_input_error(in.source, 0,
-                        fmt::format("internal: the {} series was not read",
-                                    to_string(static_cast<AllanAxis>(a))));
+                        fmt::format("the {} series has {} of {} samples: the static check needs it",
+                                    to_string(static_cast<AllanAxis>(a)), y.size(), in.samples));
     }
     means[a].resize(r.windows);
     for (std::size_t i = 0; i < r.windows; ++i) {

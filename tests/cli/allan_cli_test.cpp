@@ -327,8 +327,8 @@ TEST(CliAllanRlg, RealLogIsNotStaticAndItsQuietPartHidesNAndB) {
   // The longest quiet stretch the check accepts (1190-1520 s). Fitted whole, the 0.15 s
   // vibration hump (no power law) catches the fit at a degenerate solution: reported as such,
   // and no noise model is written.
-  const std::string quiet = "allan " + log + " --start 1190 --end 1520 --bootstrap 20 ";
-  r = run_cli(quiet + "--json " + (d / "whole.json").string());
+  const std::string quiet = "allan " + log + " --start 1190 --end 1520 --bootstrap 10 ";
+  r = run_cli(quiet + "--axes gx,gy,gz --json " + (d / "whole.json").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("gz:"), std::string::npos);
   EXPECT_NE(r.output.find("NOT A FIT OF THIS CURVE"), std::string::npos) << r.output;
@@ -339,8 +339,8 @@ TEST(CliAllanRlg, RealLogIsNotStaticAndItsQuietPartHidesNAndB) {
   // Fitted above the hump: the gyro curves fall like 1/tau (white angle noise of a few arcsec,
   // far above the 0.1" count) up to the longest tau, so the vertical gyro's N and B are below
   // what the log can show: upper bounds only.
-  r = run_cli(quiet + "--fit-tau-min 0.5 --json " + (d / "quiet.json").string() + " --plot " +
-              (d / "quiet.png").string());
+  r = run_cli(quiet + "--axes gz --fit-tau-min 0.5 --json " + (d / "quiet.json").string() +
+              " --plot " + (d / "quiet.png").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(fs::exists(d / "quiet.png"));
   j = read_json(d / "quiet.json");

@@ -200,7 +200,10 @@ TEST(AllanReport, FitRangeAndCsv) {
   EXPECT_EQ(static_cast<std::size_t>(std::count(csv.begin(), csv.end(), '\n')), rows + 1);
   EXPECT_NE(csv.find("\ngz,0.01,"), std::string::npos);
   o.fit_tau_min_s = 1e6;
-  EXPECT_THROW(analyse_allan(simulated(1u << 12, false, 13), o), OptionError);
+  EXPECT_THROW(analyse_allan(simulated(1u << 12, false, 13), o), InputError);
+  o.fit_tau_min_s = 10.0;
+  o.fit_tau_max_s = 1.0;
+  EXPECT_THROW(o.validate(), OptionError);
 }
 
 TEST(AllanReport, FigureSpec) {
