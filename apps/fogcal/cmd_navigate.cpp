@@ -54,8 +54,8 @@ void run(const NavigateArgs& a) {
   const std::unique_ptr<ImuReader> reader =
       open_imu_reader(a.imu, parse_enum(kImuFormatNames, a.format, "--format"));
   const ImuHeader& log = reader->header();
-  std::optional<Coefficients> c;
-  if (!a.coefficients.empty()) c = read_coefficients(a.coefficients);
+  std::optional<ImuCoefficients> c;
+  if (!a.coefficients.empty()) c = read_imu_coefficients(a.coefficients);
   std::optional<TrajectoryLog> ref;
   if (!a.reference.empty()) ref = read_reference_csv(a.reference);
   nav::NavigateOptions o;

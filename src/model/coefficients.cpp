@@ -1,5 +1,7 @@
 #include "fogcal/model/coefficients.hpp"
 
+#include "fogcal/model/imu_coefficients.hpp"
+
 #include <cmath>
 
 #include <fmt/format.h>
@@ -116,12 +118,7 @@ Coefficients coefficients_from_json(const nlohmann::json& j, std::string_view so
 }
 
 Coefficients read_coefficients(const std::filesystem::path& path) {
-  const nlohmann::json j = read_json_file(path);
-  // Accept either the bare object or a result file with a "parameters" object.
-  if (j.is_object() && j.contains("parameters") && j["parameters"].is_object()) {
-    return coefficients_from_json(j["parameters"], path.string() + ": parameters");
-  }
-  return coefficients_from_json(j, path.string());
+  return read_imu_coefficients(path).gyro;  // every form a coefficients file can take
 }
 
 void write_coefficients(const std::filesystem::path& path, const Coefficients& c, bool force) {

@@ -35,7 +35,9 @@ std::string NavigateResult::summary() const {
       errors.max_m, error_reference);
 }
 
-Compensator::Compensator(const ImuHeader& header, const Coefficients* gyro) : header_(header) {
+Compensator::Compensator(const ImuHeader& header, const Coefficients* gyro,
+                         const AccelCoefficients* accel)
+    : header_(header) {
   header.validate();
   if (header.gyro_unit == GyroUnit::counts && gyro == nullptr) {
     throw_option_error("coefficients", fmt::format("'{}' holds raw gyro counts: a coefficient "
@@ -46,6 +48,10 @@ Compensator::Compensator(const ImuHeader& header, const Coefficients* gyro) : he
     gyro->validate("coefficients");
     map_ = make_compensation_map(gyro->data());
     have_map_ = true;
+  }
+  if (accel != nullptr) {
+    accel->validate("accelerometer coefficients");
+    accel_ = *accel;
   }
 }
 
@@ -60,6 +66,7 @@ void Compensator::apply(const Eigen::Vector3d& g, const Eigen::Vector3d& a, doub
     dtheta = w * (units::kDph * T);
   }
   dv = accel_increment_mps(header_, a, T);
+  if (accel_) dv = compensate_accel(*accel_, dv / T) * T;  // the model acts on the rate
 }
 
 ImuLog compensate_log(const RawImuLog& log, const Coefficients* gyro, std::size_t begin,
@@ -96,7 +103,8 @@ namespace {
 // One coefficient set's navigation, fed sample by sample.
 class SetRun {
  public:
-  SetRun(const ImuHeader& header, const Coefficients* gyro) : comp_(header, gyro) {}
+  SetRun(const ImuHeader& header, const ImuCoefficients* c)
+      : comp_(header, c ? &c->gyro : nullptr, c && c->accel ? &*c->accel : nullptr) {}
 
   // Compensates the alignment window into an SI log.
   ImuLog window(const ImuHeader& h, const ImuChunk& raw) const {
@@ -200,7 +208,7 @@ class SetRun {
 }  // namespace
 
 std::vector<NavigateResult> navigate_stream(ImuReader& reader,
-                                            const std::vector<const Coefficients*>& sets,
+                                            const std::vector<const ImuCoefficients*>& sets,
                                             const NavigateOptions& opt, const TrajectoryLog* ref,
                                             const TrajectorySink& sink,
                                             const NavigateProgress& progress) {
@@ -213,7 +221,7 @@ std::vector<NavigateResult> navigate_stream(ImuReader& reader,
   if (ref != nullptr && ref->empty()) ref = nullptr;
   std::vector<SetRun> runs;
   runs.reserve(sets.size());
-  for (const Coefficients* c : sets) runs.emplace_back(h, c);  // checks units and coefficients
+  for (const ImuCoefficients* c : sets) runs.emplace_back(h, c);  // checks units and coefficients
 
   // The alignment window, buffered raw (the only part of the log held in memory).
   const auto window_n = static_cast<std::size_t>(std::llround(opt.alignment.align_s / h.dt_s));
@@ -324,7 +332,9 @@ std::vector<NavigateResult> navigate_stream(ImuReader& reader,
 NavigateResult navigate(const RawImuLog& log, const Coefficients* gyro,
                         const NavigateOptions& options, const TrajectoryLog* reference) {
   const auto reader = memory_imu_reader(log);
-  return std::move(navigate_stream(*reader, {gyro}, options, reference).front());
+  std::optional<ImuCoefficients> c;
+  if (gyro != nullptr) c = ImuCoefficients{*gyro, std::nullopt};
+  return std::move(navigate_stream(*reader, {c ? &*c : nullptr}, options, reference).front());
 }
 
 NavigateResult navigate(const ImuLog& log, const NavigateOptions& options,
@@ -334,13 +344,22 @@ NavigateResult navigate(const ImuLog& log, const NavigateOptions& options,
 }
 
 std::vector<NavigateResult> navigate_each(const RawImuLog& log,
-                                          const std::vector<Coefficients>& sets,
+                                          const std::vector<ImuCoefficients>& sets,
                                           const NavigateOptions& options,
                                           const TrajectoryLog* reference) {
-  std::vector<const Coefficients*> p;
+  std::vector<const ImuCoefficients*> p;
   for (const auto& c : sets) p.push_back(&c);
   const auto reader = memory_imu_reader(log);
   return navigate_stream(*reader, p, options, reference);
+}
+
+std::vector<NavigateResult> navigate_each(const RawImuLog& log,
+                                          const std::vector<Coefficients>& sets,
+                                          const NavigateOptions& options,
+                                          const TrajectoryLog* reference) {
+  std::vector<ImuCoefficients> imu;
+  for (const auto& c : sets) imu.push_back({c, std::nullopt});
+  return navigate_each(log, imu, options, reference);
 }
 
 }  // namespace fogcal::nav

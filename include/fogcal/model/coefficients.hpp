@@ -74,7 +74,8 @@ Json coefficient_object(const std::array<double, kNumCoefficients>& v) {
 /// Reads a JSON object with all 12 canonical names (numbers). `source` names the file/field in
 /// errors; unknown keys are rejected so that typos cannot silently fall back to defaults.
 Coefficients coefficients_from_json(const nlohmann::json& j, std::string_view source);
-/// Reads a coefficients JSON file.
+/// Reads the gyro coefficients of any coefficients file (the 12 keys, a result file with
+/// `parameters`, or an IMU file {"gyro": ..., "accel": ...}: model/imu_coefficients.hpp).
 Coefficients read_coefficients(const std::filesystem::path& path);
 /// Writes a coefficients JSON file (atomic; refuses to overwrite without `force`).
 void write_coefficients(const std::filesystem::path& path, const Coefficients& c, bool force);

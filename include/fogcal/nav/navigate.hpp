@@ -29,6 +29,7 @@
 #include "fogcal/io/trajectory_log.hpp"
 #include "fogcal/model/coefficients.hpp"
 #include "fogcal/model/fog_model.hpp"
+#include "fogcal/model/imu_coefficients.hpp"
 #include "fogcal/nav/alignment.hpp"
 #include "fogcal/nav/mechanisation.hpp"
 #include "fogcal/nav/metrics.hpp"
@@ -72,10 +73,13 @@ using TrajectorySink = std::function<void(std::size_t set, const TrajectoryPoint
 using NavigateProgress = std::function<void(double fraction)>;
 
 /// Per-sample compensation of raw samples into SI increments with one coefficient set (nullptr:
-/// identity). OptionError when raw counts come without coefficients.
+/// identity): the gyro through the FOG model, the accelerometer through its model
+/// (model/accel_model.hpp) when the set has one. OptionError when raw counts come without
+/// coefficients.
 class Compensator {
  public:
-  Compensator(const ImuHeader& header, const Coefficients* gyro);
+  Compensator(const ImuHeader& header, const Coefficients* gyro,
+              const AccelCoefficients* accel = nullptr);
   void apply(const Eigen::Vector3d& gyro, const Eigen::Vector3d& accel, double interval_s,
              Eigen::Vector3d& dtheta_rad, Eigen::Vector3d& dv_mps) const;
 
@@ -83,6 +87,7 @@ class Compensator {
   const ImuHeader& header_;
   CompensationMap<double> map_{};
   bool have_map_ = false;
+  std::optional<AccelCoefficients> accel_;
 };
 
 /// SI increments of samples [begin, end) after gyro compensation (see the file comment).
@@ -92,7 +97,7 @@ ImuLog compensate_log(const RawImuLog& log, const Coefficients* gyro, std::size_
 /// Navigates the stream once with every set (nullptr entries: identity), in parallel over the
 /// sets; results in the order of `sets`.
 std::vector<NavigateResult> navigate_stream(ImuReader& reader,
-                                            const std::vector<const Coefficients*>& sets,
+                                            const std::vector<const ImuCoefficients*>& sets,
                                             const NavigateOptions& options,
                                             const TrajectoryLog* reference = nullptr,
                                             const TrajectorySink& sink = {},
@@ -108,6 +113,10 @@ NavigateResult navigate(const ImuLog& log, const NavigateOptions& options,
 /// One run per coefficient set over one reading of the log; results in the order of `sets`.
 std::vector<NavigateResult> navigate_each(const RawImuLog& log,
                                           const std::vector<Coefficients>& sets,
+                                          const NavigateOptions& options,
+                                          const TrajectoryLog* reference = nullptr);
+std::vector<NavigateResult> navigate_each(const RawImuLog& log,
+                                          const std::vector<ImuCoefficients>& sets,
                                           const NavigateOptions& options,
                                           const TrajectoryLog* reference = nullptr);
 
