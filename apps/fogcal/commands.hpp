@@ -15,5 +15,6 @@ void register_mcs(CLI::App& app);
 void register_navigate(CLI::App& app);
 void register_reproduce(CLI::App& app);
 void register_allan(CLI::App& app);
+void register_plan(CLI::App& app);
 
 }  // namespace fogcal::cli

@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   fogcal::cli::register_navigate(app);
   fogcal::cli::register_reproduce(app);
   fogcal::cli::register_allan(app);
+  fogcal::cli::register_plan(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,116 @@
+// fogcal plan: before the experiment, how long to dwell and at how many attitudes for a given
+// precision -- the Cramer-Rao bound against dwell time under the sensor's noise model.
+#include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "cli_options.hpp"
+#include "commands.hpp"
+#include "fogcal/calib/planner.hpp"
+#include "fogcal/core/error.hpp"
+#include "fogcal/core/output_file.hpp"
+#include "fogcal/report/plan_report.hpp"
+#include "fogcal/sim/attitudes.hpp"
+
+namespace fogcal::cli {
+
+namespace {
+
+struct PlanArgs {
+  std::vector<std::string> positions;
+  std::vector<double> target;
+  std::vector<double> dwell;
+  std::string preset, json, csv, plot;
+  double lat_deg = 45.7;
+  bool strict = false, force = false;
+  std::uint64_t seed = 1;
+  NoiseFlags noise;
+  calib::PlanOptions o;
+};
+
+void run(PlanArgs& a, const CLI::App& sub) {
+  report::FigureFiles plot;
+  for (const std::string& p : {a.json, a.csv}) {
+    if (!p.empty()) check_output_path(p, a.force);
+  }
+  if (!a.plot.empty()) {
+    plot = report::figure_files(a.plot);
+    for (const auto& p : {plot.image, plot.csv, plot.script}) check_output_path(p, a.force);
+    if (!report::gnuplot_available()) {
+      throw InputError("--plot needs gnuplot on PATH (`make deps` installs gnuplot-nox)");
+    }
+  }
+  if (!a.target.empty()) {
+    if (a.target.size() != 3) {
+      throw_option_error("--target", fmt::format("needs three values K_ppm,bias_dph,"
+                                                 "misalign_arcsec (0 = not checked); got {}",
+                                                 a.target.size()));
+    }
+    a.o.target = {a.target[0], a.target[1], a.target[2]};
+  }
+  a.o.dwell_s = a.dwell;
+  require_in_range("--lat", a.lat_deg, -89.9, 89.9);
+  a.o.site = Geodetic::from_degrees(a.lat_deg, 0.0);
+  if (!a.preset.empty()) a.o.preset = read_coefficients(a.preset);
+  a.o.noise = a.noise.options(sub);
+  for (const std::string& spec : a.positions) {
+    a.o.sets.push_back({spec, attitudes_from_spec(spec, a.seed)});
+  }
+  const calib::PlanResult r = calib::plan_experiment(a.o);
+  fmt::print("{}\n{}", report::plan_table(r), r.summary());
+  if (!a.json.empty()) write_text_file(a.json, report::plan_json(r).dump(2) + "\n", a.force);
+  if (!a.csv.empty()) write_text_file(a.csv, report::plan_csv(r), a.force);
+  if (!a.plot.empty()) {
+    report::write_figure(report::plan_figure(r), a.plot, a.force);
+    fmt::print("wrote {} (data {}, script {})\n", plot.image.string(), plot.csv.string(),
+               plot.script.string());
+  }
+  bool reached = !a.o.target.any();
+  for (const calib::SetPlan& sp : r.sets) reached = reached || sp.dwell_reaching_target_s;
+  if (a.strict && !reached) exit_code() = 3;
+}
+
+}  // namespace
+
+void register_plan(CLI::App& app) {
+  auto a = std::make_shared<PlanArgs>();
+  auto* sub = app.add_subcommand(
+      "plan",
+      "Plan a static recalibration: the Cramer-Rao bound of the coefficients against dwell "
+      "time per attitude set under the sensor's noise model (--noise from `fogcal allan`), and "
+      "the dwell that reaches a target or the noise term that prevents it");
+  a->noise.add(*sub, "of the sensor to plan for");
+  sub->add_option("--positions", a->positions,
+                  "Attitude sets to compare: 24 | 12 | random:N | attitudes CSV (repeat or "
+                  "comma-separate; default 24)")
+      ->delimiter(',');
+  sub->add_option("--target", a->target,
+                  "Target 1-sigma K_ppm,bias_dph,misalign_arcsec (0 = not checked), e.g. "
+                  "20,0.001,2")
+      ->delimiter(',')
+      ->expected(3);
+  sub->add_option(
+         "--dwell", a->dwell,
+         "Dwell times to evaluate, s, comma-separated (default 30 s .. 30000 s (8.3 h), 3 per "
+         "decade)")
+      ->delimiter(',');
+  sub->add_option("--transition", a->o.transition_s, "Time between dwells, s")
+      ->capture_default_str();
+  sub->add_option("--lat", a->lat_deg, "Latitude of the site, deg")->capture_default_str();
+  sub->add_option("--preset", a->preset,
+                  "Coefficients JSON the bound is evaluated at (default: the paper's preset)")
+      ->check(CLI::ExistingFile);
+  sub->add_option("--seed", a->seed, "Seed of random:N attitude sets")->capture_default_str();
+  sub->add_option("--json", a->json, "Write the plan as JSON");
+  sub->add_option("--csv", a->csv, "Write the bound of every coefficient per set and dwell");
+  sub->add_option("--plot", a->plot,
+                  "Write the log-log plot (F.png or F.svg, with F.csv and F.gp beside it)");
+  sub->add_flag("--strict", a->strict, "Exit with code 3 when no set reaches the target");
+  sub->add_flag("--force", a->force, "Overwrite existing output files");
+  sub->callback([a, sub] { run(*a, *sub); });
+}
+
+}  // namespace fogcal::cli

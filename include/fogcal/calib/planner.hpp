@@ -1,0 +1,91 @@
+/// @file
+/// The experiment planner (`fogcal plan`): before the experiment, how long must the triad dwell,
+/// and at how many attitudes, to reach a given precision?
+///
+/// For each attitude set and each dwell time of a grid, the Cramér-Rao bound of the 12
+/// coefficients (calib/cramer_rao.hpp) under the sensor's noise model (sim/gyro_noise.hpp: the
+/// same model the simulator, the weights and the Allan fit use; typically read from the noise
+/// model `fogcal allan` wrote) for a schedule of dwells of that length separated by
+/// `transition_s`. The bound is summarised per group: the worst scale factor (ppm of K), the
+/// worst bias (deg/h) and the worst misalignment (arcsec; from the Earth-rate norm only the
+/// sums Egij + Egji are observable and the individual misalignments are gauge-fixed,
+/// std(Egij) = std(sum)/2).
+///
+/// A target (K ppm, bias deg/h, misalignment arcsec) is reached at the shortest dwell of the
+/// grid where every group is at or below it. When no dwell reaches it, the planner says which
+/// noise term sets the floor: the bound at the longest dwell is recomputed with each term of
+/// the noise model alone, and the term whose bound comes closest to the full one is named.
+/// Bias instability (flicker) does not average away, so the floor is often reached within the
+/// grid.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fogcal/calib/cramer_rao.hpp"
+#include "fogcal/geo/attitude.hpp"
+#include "fogcal/geo/geodetic.hpp"
+#include "fogcal/model/coefficients.hpp"
+#include "fogcal/sim/gyro_noise.hpp"
+
+namespace fogcal::calib {
+
+/// Precision targets, 1-sigma; a target <= 0 is not checked.
+struct PlanTarget {
+  double scale_factor_ppm = 0.0;
+  double bias_dph = 0.0;
+  double misalignment_arcsec = 0.0;
+  bool any() const { return scale_factor_ppm > 0.0 || bias_dph > 0.0 || misalignment_arcsec > 0.0; }
+};
+
+/// One attitude set to plan for.
+struct AttitudeSet {
+  std::string name;  ///< "24", "12", "random:N" or a file name
+  std::vector<Attitude> attitudes;
+};
+
+struct PlanOptions {
+  std::vector<AttitudeSet> sets;                       ///< empty: the 24 cube attitudes
+  Coefficients preset = Coefficients::paper_preset();  ///< the triad the bound is evaluated at
+  Geodetic site = Geodetic::from_degrees(45.7, 126.6, 0.0);
+  GyroNoiseOptions noise;
+  /// Dwell times to evaluate, s (empty: 30 s .. 30000 s (8.3 h), 3 per decade).
+  std::vector<double> dwell_s;
+  double transition_s = 60.0;  ///< time between dwells (the noise runs on)
+  PlanTarget target;
+  void validate() const;  ///< OptionError naming the field
+};
+
+/// The bound of one attitude set at one dwell, and its summary per group.
+struct PlanPoint {
+  double dwell_s = 0.0;
+  double experiment_s = 0.0;  ///< total time: dwells and transitions
+  CramerRaoBound bound;
+  double scale_factor_ppm = 0.0;     ///< worst axis
+  double bias_dph = 0.0;             ///< worst axis
+  double misalignment_arcsec = 0.0;  ///< worst misalignment (gauge-fixed)
+  bool meets_target = false;
+};
+
+struct SetPlan {
+  AttitudeSet set;
+  std::vector<PlanPoint> points;                  ///< in the order of the dwell grid
+  std::optional<double> dwell_reaching_target_s;  ///< shortest dwell meeting the target
+  /// When the target is not reached: the noise term that sets the floor ("white rate noise
+  /// (ARW)", "bias instability (flicker)", ...) and the floor of each group at the longest dwell.
+  std::string limiting_term;
+};
+
+struct PlanResult {
+  PlanOptions options;
+  std::vector<SetPlan> sets;
+  std::string summary() const;  ///< a few lines: the answer per attitude set
+};
+
+/// The default grid: 30 s .. 30000 s (8.3 h), 3 per decade.
+std::vector<double> default_dwell_grid();
+
+PlanResult plan_experiment(const PlanOptions& options);
+
+}  // namespace fogcal::calib

@@ -1,0 +1,206 @@
+#include "fogcal/calib/planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "fogcal/core/error.hpp"
+#include "fogcal/geo/units.hpp"
+#include "fogcal/sim/attitudes.hpp"
+#include "fogcal/sim/static_simulator.hpp"
+
+namespace fogcal::calib {
+
+namespace {
+
+// One noise term of the model on its own (or the scale-factor jitter), for the floor analysis.
+struct Term {
+  const char* name;
+  GyroNoiseOptions alone;
+};
+
+std::vector<Term> single_terms(const GyroNoiseOptions& n) {
+  std::vector<Term> out;
+  auto only = [&](auto set) {
+    GyroNoiseOptions g = GyroNoiseOptions::none();
+    g.flicker = n.flicker;
+    for (std::size_t a = 0; a < 3; ++a) set(g.axes[a], n.axes[a]);
+    return g;
+  };
+  const noise::NoiseTerms& t = n.axes[0];
+  if (t.white > 0.0) {
+    out.push_back(
+        {"white rate noise (ARW)", only([](auto& d, const auto& s) { d.white = s.white; })});
+  }
+  if (t.flicker > 0.0) {
+    out.push_back({"bias instability (flicker)",
+                   only([](auto& d, const auto& s) { d.flicker = s.flicker; })});
+  }
+  if (t.gauss_markov.sigma > 0.0) {
+    out.push_back({"Gauss-Markov bias",
+                   only([](auto& d, const auto& s) { d.gauss_markov = s.gauss_markov; })});
+  }
+  if (t.random_walk > 0.0) {
+    out.push_back(
+        {"rate random walk", only([](auto& d, const auto& s) { d.random_walk = s.random_walk; })});
+  }
+  if (t.ramp > 0.0)
+    out.push_back({"rate ramp", only([](auto& d, const auto& s) { d.ramp = s.ramp; })});
+  if (t.quantisation > 0.0) {
+    out.push_back(
+        {"quantisation", only([](auto& d, const auto& s) { d.quantisation = s.quantisation; })});
+  }
+  if (n.sf_jitter_ppm > 0.0) {
+    GyroNoiseOptions g = GyroNoiseOptions::none();
+    g.sf_jitter_ppm = n.sf_jitter_ppm;
+    out.push_back({"scale-factor jitter", g});
+  }
+  return out;
+}
+
+PlanPoint evaluate(const AttitudeSet& set, double dwell, const PlanOptions& o,
+                   const GyroNoiseOptions& noise) {
+  StaticSimOptions sim;
+  sim.truth = o.preset;
+  sim.site = o.site;
+  sim.attitudes = set.attitudes;
+  sim.dwell_s = dwell;
+  sim.transition_s = o.transition_s;
+  sim.noise = GyroNoiseOptions::none();
+  const StaticPositions clean = simulate_static(sim).positions;
+  PlanPoint p;
+  p.dwell_s = dwell;
+  const auto m = static_cast<double>(set.attitudes.size());
+  p.experiment_s = m * dwell + (m - 1.0) * o.transition_s;
+  p.bound = cramer_rao_bound(clean, o.preset, noise);
+  for (int i = 0; i < 3; ++i) {
+    p.scale_factor_ppm = std::max(
+        p.scale_factor_ppm,
+        1e6 * p.bound.std_coefficients[static_cast<std::size_t>(Kgx + i)] / o.preset[Kgx + i]);
+    p.bias_dph = std::max(p.bias_dph, p.bound.std_coefficients[static_cast<std::size_t>(wxo + i)]);
+  }
+  for (int i = Egxy; i <= Egzy; ++i) {
+    p.misalignment_arcsec =
+        std::max(p.misalignment_arcsec,
+                 p.bound.std_coefficients[static_cast<std::size_t>(i)] / units::kArcsec);
+  }
+  const PlanTarget& t = o.target;
+  p.meets_target = (t.scale_factor_ppm <= 0.0 || p.scale_factor_ppm <= t.scale_factor_ppm) &&
+                   (t.bias_dph <= 0.0 || p.bias_dph <= t.bias_dph) &&
+                   (t.misalignment_arcsec <= 0.0 || p.misalignment_arcsec <= t.misalignment_arcsec);
+  return p;
+}
+
+}  // namespace
+
+std::vector<double> default_dwell_grid() {
+  std::vector<double> g;
+  for (double t = 30.0; t <= 30000.0 * 1.0001; t *= std::pow(10.0, 1.0 / 3.0)) {
+    g.push_back(std::round(t));
+  }
+  return g;
+}
+
+void PlanOptions::validate() const {
+  for (const auto& s : sets) {
+    if (s.attitudes.size() < 9) {
+      throw_option_error("positions", fmt::format("attitude set '{}' has {} attitudes; at least "
+                                                  "9 are needed",
+                                                  s.name, s.attitudes.size()));
+    }
+  }
+  preset.validate("preset");
+  require_in_range("site.lat_deg", site.lat_deg(), -89.9, 89.9);
+  noise.validate();
+  for (double d : dwell_s) require_in_range("dwell_s", d, 1.0, 1e6);
+  require_in_range("transition_s", transition_s, 0.0, 1e5);
+  require_in_range("target.scale_factor_ppm", target.scale_factor_ppm, 0.0, 1e7);
+  require_in_range("target.bias_dph", target.bias_dph, 0.0, 1e6);
+  require_in_range("target.misalignment_arcsec", target.misalignment_arcsec, 0.0, 1e7);
+}
+
+PlanResult plan_experiment(const PlanOptions& options) {
+  options.validate();
+  PlanResult res;
+  res.options = options;
+  if (res.options.sets.empty()) res.options.sets.push_back({"24", cube_attitudes_24()});
+  if (res.options.dwell_s.empty()) res.options.dwell_s = default_dwell_grid();
+  std::sort(res.options.dwell_s.begin(), res.options.dwell_s.end());
+  const PlanOptions& o = res.options;
+  for (const AttitudeSet& set : o.sets) {
+    SetPlan sp;
+    sp.set = set;
+    for (double d : o.dwell_s) sp.points.push_back(evaluate(set, d, o, o.noise));
+    for (const PlanPoint& p : sp.points) {
+      if (o.target.any() && p.meets_target) {
+        sp.dwell_reaching_target_s = p.dwell_s;
+        break;
+      }
+    }
+    if (o.target.any() && !sp.dwell_reaching_target_s) {
+      // Which term of the noise sets the floor: at the longest dwell, the bound of the first
+      // group that misses its target with each term alone; the largest is the limit.
+      const PlanPoint& last = sp.points.back();
+      auto group = [&](const PlanPoint& p) {
+        if (o.target.scale_factor_ppm > 0.0 && last.scale_factor_ppm > o.target.scale_factor_ppm) {
+          return p.scale_factor_ppm;
+        }
+        if (o.target.bias_dph > 0.0 && last.bias_dph > o.target.bias_dph) return p.bias_dph;
+        return p.misalignment_arcsec;
+      };
+      double worst = -1.0;
+      for (const Term& t : single_terms(o.noise)) {
+        const double v = group(evaluate(set, last.dwell_s, o, t.alone));
+        if (v > worst) {
+          worst = v;
+          sp.limiting_term = t.name;
+        }
+      }
+    }
+    res.sets.push_back(std::move(sp));
+  }
+  return res;
+}
+
+std::string PlanResult::summary() const {
+  std::string s;
+  const PlanTarget& t = options.target;
+  for (const SetPlan& sp : sets) {
+    const PlanPoint& last = sp.points.back();
+    if (!t.any()) {
+      s += fmt::format(
+          "{} attitudes ({}): at {:.0f} s dwells the bound is {:.3g} ppm, {:.3g} "
+          "deg/h, {:.3g} arcsec\n",
+          sp.set.attitudes.size(), sp.set.name, last.dwell_s, last.scale_factor_ppm, last.bias_dph,
+          last.misalignment_arcsec);
+    } else if (sp.dwell_reaching_target_s) {
+      const auto it = std::find_if(sp.points.begin(), sp.points.end(), [&](const PlanPoint& p) {
+        return p.dwell_s == *sp.dwell_reaching_target_s;
+      });
+      s += fmt::format(
+          "{} attitudes ({}): dwell {:.0f} s per attitude reaches the target ({:.3g} ppm, {:.3g} "
+          "deg/h, {:.3g} arcsec; the experiment takes {:.1f} h)\n",
+          sp.set.attitudes.size(), sp.set.name, it->dwell_s, it->scale_factor_ppm, it->bias_dph,
+          it->misalignment_arcsec, it->experiment_s / 3600.0);
+    } else {
+      std::string missed;
+      auto miss = [&](const char* group, double floor, double target, const char* unit) {
+        if (target > 0.0 && floor > target) {
+          missed += fmt::format("{}{} reaches only {:.3g} {} (target {:.3g})",
+                                missed.empty() ? "" : ", ", group, floor, unit, target);
+        }
+      };
+      miss("scale factor", last.scale_factor_ppm, t.scale_factor_ppm, "ppm");
+      miss("bias", last.bias_dph, t.bias_dph, "deg/h");
+      miss("misalignment", last.misalignment_arcsec, t.misalignment_arcsec, "arcsec");
+      s += fmt::format(
+          "{} attitudes ({}): the target cannot be reached with dwells up to {:.0f} s: {}; the "
+          "floor is set by {}\n",
+          sp.set.attitudes.size(), sp.set.name, last.dwell_s, missed, sp.limiting_term);
+    }
+  }
+  return s;
+}
+
+}  // namespace fogcal::calib

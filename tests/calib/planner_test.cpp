@@ -1,0 +1,115 @@
+#include "fogcal/calib/planner.hpp"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "fogcal/core/error.hpp"
+#include "fogcal/sim/attitudes.hpp"
+
+namespace fogcal::calib {
+namespace {
+
+PlanOptions white_only(double arw) {
+  PlanOptions o;
+  o.noise = GyroNoiseOptions::datasheet(arw, 0.0);
+  o.noise.sf_jitter_ppm = 0.0;
+  o.transition_s = 0.0;
+  return o;
+}
+
+TEST(Planner, WhiteNoiseBoundFallsAsOneOverRootDwell) {
+  // Physics, not the planner's own arithmetic: the dwell means of white rate noise have
+  // variance N^2 / T, so quadrupling T halves every bound.
+  PlanOptions o = white_only(0.0005);
+  o.dwell_s = {100.0, 400.0};
+  const PlanResult r = plan_experiment(o);
+  ASSERT_EQ(r.sets.size(), 1u);
+  EXPECT_EQ(r.sets[0].set.attitudes.size(), 24u);
+  const PlanPoint& a = r.sets[0].points[0];
+  const PlanPoint& b = r.sets[0].points[1];
+  EXPECT_NEAR(a.scale_factor_ppm / b.scale_factor_ppm, 2.0, 1e-6);
+  EXPECT_NEAR(a.bias_dph / b.bias_dph, 2.0, 1e-6);
+  EXPECT_NEAR(a.misalignment_arcsec / b.misalignment_arcsec, 2.0, 1e-6);
+  EXPECT_DOUBLE_EQ(a.experiment_s, 24 * 100.0);
+}
+
+TEST(Planner, BiasInstabilitySetsAFloorAndIsNamed) {
+  // The paper's sensor with a scale-factor target far below what the Earth-rate norm gives:
+  // no dwell reaches it, the bound levels off, and flicker is named as the limit.
+  PlanOptions o;
+  o.noise.sf_jitter_ppm = 0.0;
+  o.target = {20.0, 0.0, 0.0};
+  const PlanResult r = plan_experiment(o);
+  const SetPlan& sp = r.sets[0];
+  EXPECT_FALSE(sp.dwell_reaching_target_s);
+  EXPECT_EQ(sp.limiting_term, "bias instability (flicker)");
+  const auto& pts = sp.points;
+  for (std::size_t i = 1; i < pts.size(); ++i) {
+    EXPECT_LE(pts[i].scale_factor_ppm, pts[i - 1].scale_factor_ppm * (1.0 + 1e-9));
+  }
+  // The last decade of dwell gains less than 5 % (white noise alone would gain a factor 3.2).
+  EXPECT_GT(pts.back().scale_factor_ppm, 0.95 * pts[pts.size() - 4].scale_factor_ppm);
+  EXPECT_NE(r.summary().find("cannot be reached"), std::string::npos);
+  EXPECT_NE(r.summary().find("scale factor reaches only"), std::string::npos);
+}
+
+TEST(Planner, WhiteNoiseLimitIsNamedWhenItDominates) {
+  PlanOptions o = white_only(0.5);
+  o.noise.axes[0].flicker = o.noise.axes[1].flicker = o.noise.axes[2].flicker = 1e-6;
+  o.target = {1.0, 0.0, 0.0};
+  o.dwell_s = {60.0, 600.0};
+  const PlanResult r = plan_experiment(o);
+  EXPECT_FALSE(r.sets[0].dwell_reaching_target_s);
+  EXPECT_EQ(r.sets[0].limiting_term, "white rate noise (ARW)");
+}
+
+TEST(Planner, ShortestDwellMeetingTheTargetIsChosen) {
+  PlanOptions o = white_only(0.0005);
+  o.dwell_s = {30.0, 100.0, 300.0, 1000.0, 3000.0};
+  // The bound at 300 s, rounded up a little, as the target: 300 s is the answer.
+  const PlanResult probe = plan_experiment(o);
+  const PlanPoint& at300 = probe.sets[0].points[2];
+  o.target = {at300.scale_factor_ppm * 1.001, at300.bias_dph * 1.001,
+              at300.misalignment_arcsec * 1.001};
+  const PlanResult r = plan_experiment(o);
+  ASSERT_TRUE(r.sets[0].dwell_reaching_target_s);
+  EXPECT_DOUBLE_EQ(*r.sets[0].dwell_reaching_target_s, 300.0);
+  EXPECT_FALSE(r.sets[0].points[1].meets_target);
+  EXPECT_TRUE(r.sets[0].points[3].meets_target);
+  EXPECT_NE(r.summary().find("dwell 300 s per attitude reaches the target"), std::string::npos);
+}
+
+TEST(Planner, MoreAttitudesGiveATighterBound) {
+  PlanOptions o = white_only(0.0005);
+  o.dwell_s = {300.0};
+  o.sets = {{"12", cube_attitudes_12()}, {"24", cube_attitudes_24()}};
+  const PlanResult r = plan_experiment(o);
+  ASSERT_EQ(r.sets.size(), 2u);
+  EXPECT_GT(r.sets[0].points[0].scale_factor_ppm, r.sets[1].points[0].scale_factor_ppm);
+  EXPECT_GT(r.sets[0].points[0].bias_dph, r.sets[1].points[0].bias_dph);
+}
+
+TEST(Planner, BadOptionsNameTheField) {
+  PlanOptions o;
+  o.sets = {{"few", {Attitude{}, Attitude{}}}};
+  EXPECT_THROW(
+      {
+        try {
+          plan_experiment(o);
+        } catch (const OptionError& e) {
+          EXPECT_NE(std::string(e.what()).find("at least 9"), std::string::npos);
+          throw;
+        }
+      },
+      OptionError);
+  o = PlanOptions{};
+  o.target.bias_dph = -1.0;
+  EXPECT_THROW(plan_experiment(o), OptionError);
+  o = PlanOptions{};
+  o.dwell_s = {0.1};
+  EXPECT_THROW(plan_experiment(o), OptionError);
+}
+
+}  // namespace
+}  // namespace fogcal::calib
