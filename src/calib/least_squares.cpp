@@ -9,6 +9,7 @@
 #include "fogcal/calib/residual_noise.hpp"
 #include "fogcal/core/error.hpp"
 #include "fogcal/model/indicator.hpp"
+#include "optim/detail/ceres_options.hpp"
 
 namespace fogcal::calib {
 
@@ -96,17 +97,9 @@ LeastSquaresResult recalibrate_least_squares(const StaticPositions& data,
           new WhitenedNormResiduals(functor), m);
   problem.AddResidualBlock(cost, nullptr, q.data());
 
-  ceres::Solver::Options sopt;
-  sopt.minimizer_type = ceres::TRUST_REGION;
-  sopt.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
-  sopt.linear_solver_type = ceres::DENSE_QR;
-  sopt.max_num_iterations = options.max_iterations;
-  sopt.function_tolerance = options.function_tolerance;
-  sopt.parameter_tolerance = options.parameter_tolerance;
-  sopt.gradient_tolerance = options.gradient_tolerance;
-  sopt.num_threads = 1;
-  sopt.logging_type = ceres::SILENT;
-  sopt.minimizer_progress_to_stdout = false;
+  const ceres::Solver::Options sopt =
+      optim::detail::lm_solver_options({options.max_iterations, options.function_tolerance,
+                                        options.gradient_tolerance, options.parameter_tolerance});
   // Scale factors (~645) and misalignment sums (~1e-4) in one vector: Jacobi scaling is on by
   // default in Ceres and handles it.
   ceres::Solver::Summary summary;

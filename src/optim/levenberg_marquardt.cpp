@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "fogcal/core/error.hpp"
+#include "optim/detail/ceres_options.hpp"
 #include "optim/detail/run_tracker.hpp"
 
 namespace fogcal::optim {
@@ -112,17 +113,9 @@ OptimResult levenberg_marquardt(const Problem& problem, const LevenbergMarquardt
       cp.SetParameterUpperBound(params.data(), k, problem.bounds().upper[k]);
     }
     LogCallback callback(tracker, params.data(), d);
-    ceres::Solver::Options so;
-    so.minimizer_type = ceres::TRUST_REGION;
-    so.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
-    so.linear_solver_type = ceres::DENSE_QR;
-    so.max_num_iterations = options.stop.max_iterations > 0 ? options.stop.max_iterations : 1000000;
-    so.function_tolerance = options.function_tolerance;
-    so.gradient_tolerance = options.gradient_tolerance;
-    so.parameter_tolerance = options.parameter_tolerance;
-    so.num_threads = 1;
-    so.logging_type = ceres::SILENT;
-    so.minimizer_progress_to_stdout = false;
+    ceres::Solver::Options so = detail::lm_solver_options(
+        {options.stop.max_iterations > 0 ? options.stop.max_iterations : 1000000,
+         options.function_tolerance, options.gradient_tolerance, options.parameter_tolerance});
     so.update_state_every_iteration = true;
     so.callbacks.push_back(&callback);
     ceres::Solver::Summary summary;

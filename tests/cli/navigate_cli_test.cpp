@@ -461,8 +461,9 @@ TEST(CliNavigateIncrements, FrdTextNavigatesWithAGivenPosition) {
 TEST(CliNavigatePsins, RealLaserGyroLogAlignsStatically) {
   const auto d = cli_scratch("navigate_psins");
   const fs::path json = d / "rlg.json";
-  std::string args = std::string("navigate ") + FOGCAL_SHARED_DIR +
-                     "/data/psins/lasergyro.imu --align static --json " + json.string();
+  const std::string log = std::string(FOGCAL_SHARED_DIR) + "/data/psins/lasergyro.imu";
+  if (!fs::exists(log)) GTEST_SKIP() << "no " << log << " (../shared/data)";
+  std::string args = "navigate " + log + " --align static --json " + json.string();
   if (sanitized()) args += " --max-duration-s 300";
   const auto r = run_cli(args);
   ASSERT_EQ(r.exit_code, 0) << r.output;

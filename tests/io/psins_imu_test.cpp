@@ -16,6 +16,7 @@ using testing::write_scratch;
 const char* kLog = FOGCAL_SHARED_DIR "/data/psins/lasergyro.imu";
 
 TEST(PsinsImu, ReadsTheRealRlgLog) {
+  if (!std::filesystem::exists(kLog)) GTEST_SKIP() << "no " << kLog << " (../shared/data)";
   const ImuLog log = read_psins_imu(kLog);
   ASSERT_EQ(log.size(), 184718u);
   EXPECT_DOUBLE_EQ(log.dt_s, 0.01);
@@ -64,6 +65,7 @@ TEST(PsinsImu, BadInputs) {
 }
 
 TEST(PsinsImu, SingleAttitudeLogIsNotMultiPosition) {
+  if (!std::filesystem::exists(kLog)) GTEST_SKIP() << "no " << kLog << " (../shared/data)";
   // The RLG log is quasi-static at one attitude: its segments cannot determine coefficients.
   const StaticPositions p = load_static_data(kLog).positions;
   EXPECT_GE(p.size(), 9);

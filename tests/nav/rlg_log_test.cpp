@@ -1,6 +1,7 @@
 // The real PSINS ring-laser-gyro log (Gongmin Yan, NWPU, BSD-2; shared/data/README.md):
 // Earth-rate sanity, coarse alignment, the latitude from the sensors, and a navigation run.
 #include <cmath>
+#include <filesystem>
 
 #include <gtest/gtest.h>
 
@@ -15,12 +16,19 @@ namespace {
 
 using units::kDeg;
 
+constexpr const char* kLog = FOGCAL_SHARED_DIR "/data/psins/lasergyro.imu";
+
 const ImuLog& rlg_log() {
-  static const ImuLog log = read_psins_imu(FOGCAL_SHARED_DIR "/data/psins/lasergyro.imu");
+  static const ImuLog log = read_psins_imu(kLog);
   return log;
 }
 
+// The real log lives in ../shared/data, beside the clone, not in it: skip without it.
+#define SKIP_WITHOUT_RLG_LOG() \
+  if (!std::filesystem::exists(kLog)) GTEST_SKIP() << "no " << kLog
+
 TEST(RlgLog, MeanRateNormIsTheEarthRate) {
+  SKIP_WITHOUT_RLG_LOG();
   const ImuLog& log = rlg_log();
   ASSERT_EQ(log.size(), 184718u);
   const double T = log.t_s.back() - log.t_s.front() + log.dt_s;
@@ -31,6 +39,7 @@ TEST(RlgLog, MeanRateNormIsTheEarthRate) {
 }
 
 TEST(RlgLog, CoarseAlignmentAndLatitudeFromTheSensors) {
+  SKIP_WITHOUT_RLG_LOG();
   const ImuLog& log = rlg_log();
   AlignmentOptions o;
   o.method = AlignmentMethod::static_coarse;
@@ -44,6 +53,7 @@ TEST(RlgLog, CoarseAlignmentAndLatitudeFromTheSensors) {
 }
 
 TEST(RlgLog, NavigatesWithItsOwnIncrements) {
+  SKIP_WITHOUT_RLG_LOG();
   // Quasi-static with disturbances: a short self-aligned run stays within a few km.
   NavigateOptions o;
   o.alignment.align_s = 300.0;

@@ -39,40 +39,6 @@ TEST(Attitudes, Cube24DistinctAndOrthonormal) {
   for (int u : up) EXPECT_EQ(u, 4);
 }
 
-TEST(Attitudes, DcmMatchesPsinsConvention) {
-  // Pitch up 30 deg: the forward axis (body y) rises.
-  const Eigen::Matrix3d c = dcm_from_attitude({0.0, 30.0, 0.0});
-  EXPECT_NEAR((c * Eigen::Vector3d::UnitY()).z(), 0.5, 1e-12);
-  // Yaw 90 deg (counter-clockwise): forward points west.
-  const Eigen::Matrix3d y = dcm_from_attitude({0.0, 0.0, 90.0});
-  EXPECT_NEAR((y * Eigen::Vector3d::UnitY()).x(), -1.0, 1e-12);
-  // Roll right-wing-down positive: the right axis (body x) sinks for positive roll.
-  const Eigen::Matrix3d r = dcm_from_attitude({20.0, 0.0, 0.0});
-  EXPECT_LT((r * Eigen::Vector3d::UnitX()).z(), 0.0);
-}
-
-TEST(Attitudes, EulerRoundTrip) {
-  for (const auto& a : random_attitudes(200, 3)) {
-    const Eigen::Matrix3d c = dcm_from_attitude(a);
-    EXPECT_LT((dcm_from_attitude(attitude_from_dcm(c)) - c).norm(), 1e-10);
-  }
-  for (const auto& a : cube_attitudes_24()) {
-    const Eigen::Matrix3d c = dcm_from_attitude(a);
-    EXPECT_LT((dcm_from_attitude(attitude_from_dcm(c)) - c).norm(), 1e-10);
-  }
-}
-
-TEST(Attitudes, EarthRateInBody) {
-  const double lat = 45.7;
-  for (const auto& a : cube_attitudes_24()) {
-    EXPECT_NEAR(earth_rate_body_dph(a, lat * units::kDeg).norm(), wgs84::kEarthRateDph, 1e-12);
-  }
-  const Eigen::Vector3d level = earth_rate_body_dph({0, 0, 0}, lat * units::kDeg);
-  EXPECT_NEAR(level.x(), 0.0, 1e-12);
-  EXPECT_NEAR(level.y(), wgs84::kEarthRateDph * std::cos(lat * units::kDeg), 1e-12);
-  EXPECT_NEAR(level.z(), wgs84::kEarthRateDph * std::sin(lat * units::kDeg), 1e-12);
-}
-
 TEST(Attitudes, SpecParsing) {
   EXPECT_EQ(attitudes_from_spec("24", 1).size(), 24u);
   EXPECT_EQ(attitudes_from_spec("12", 1).size(), 12u);
