@@ -41,6 +41,17 @@ void ImuHeader::validate() const {
   }
 }
 
+ImuLog imu_log_like(const ImuHeader& h) {
+  ImuLog out;
+  out.source = h.source;
+  out.dt_s = h.dt_s;
+  out.pos0 = h.pos0;
+  out.att0 = h.att0;
+  out.vel0_enu = h.vel0_enu;
+  out.gravity_mps2 = h.gravity_mps2;
+  return out;
+}
+
 void RawImuLog::validate() const {
   ImuHeader::validate();
   const auto n = static_cast<Eigen::Index>(t_s.size());

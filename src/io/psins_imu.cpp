@@ -217,13 +217,7 @@ ImuLog si_increments(const RawImuLog& log) {
                                                    "is needed to compensate them",
                                                    log.source));
   }
-  ImuLog out;
-  out.source = log.source;
-  out.dt_s = log.dt_s;
-  out.pos0 = log.pos0;
-  out.att0 = log.att0;
-  out.vel0_enu = log.vel0_enu;
-  out.gravity_mps2 = log.gravity_mps2;
+  ImuLog out = imu_log_like(log);
   out.t_s = log.t_s;
   const auto n = static_cast<Eigen::Index>(log.size());
   if (log.gyro_unit == GyroUnit::rad && log.accel_unit == AccelUnit::mps) {

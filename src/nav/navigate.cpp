@@ -75,13 +75,7 @@ ImuLog compensate_log(const RawImuLog& log, const Coefficients* gyro, std::size_
   const Compensator comp(log, gyro);
   end = std::min(end, log.size());
   begin = std::min(begin, end);
-  ImuLog out;
-  out.source = log.source;
-  out.dt_s = log.dt_s;
-  out.pos0 = log.pos0;
-  out.att0 = log.att0;
-  out.vel0_enu = log.vel0_enu;
-  out.gravity_mps2 = log.gravity_mps2;
+  ImuLog out = imu_log_like(log);
   const auto n = static_cast<Eigen::Index>(end - begin);
   out.t_s.assign(log.t_s.begin() + static_cast<std::ptrdiff_t>(begin),
                  log.t_s.begin() + static_cast<std::ptrdiff_t>(end));

@@ -102,6 +102,10 @@ struct ImuLog {
   bool has_accel() const { return dv_mps.cols() == dtheta_rad.cols() && dv_mps.cols() > 0; }
 };
 
+/// An ImuLog without samples carrying the header's metadata (source, dt, initial position,
+/// attitude, velocity, gravity): the start of every conversion to SI increments.
+ImuLog imu_log_like(const ImuHeader& h);
+
 /// The gyro sample `g` as a rate in the FOG model's input units (algorithms.md §1): output
 /// units for `counts`, deg/h for physical units (an identity coefficient set then leaves it
 /// unchanged). `interval_s` is the sample's own interval.
