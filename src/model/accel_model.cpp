@@ -22,8 +22,9 @@ AccelCoefficients AccelCoefficients::ideal(double k) {
 void AccelCoefficients::validate(std::string_view source) const {
   for (std::size_t i = 0; i < v.size(); ++i) {
     if (!std::isfinite(v[i])) {
-      throw_input_error(source, 0, fmt::format("accelerometer coefficient '{}' is not finite",
-                                               kAccelCoefficientNames[i]));
+      throw_input_error(
+          source, 0,
+          fmt::format("accelerometer coefficient '{}' is not finite", kAccelCoefficientNames[i]));
     }
   }
   for (int i = Kax; i <= Kaz; ++i) {
@@ -49,7 +50,8 @@ Eigen::Vector3d compensate_accel(const AccelCoefficients& c, const Eigen::Vector
 }
 
 AccelCoefficients accel_coefficients_from_json(const nlohmann::json& j, std::string_view source) {
-  if (!j.is_object()) throw_input_error(source, 0, "expected a JSON object of accelerometer coefficients");
+  if (!j.is_object())
+    throw_input_error(source, 0, "expected a JSON object of accelerometer coefficients");
   AccelCoefficients c;
   for (auto it = j.begin(); it != j.end(); ++it) {
     int idx = -1;
@@ -63,14 +65,16 @@ AccelCoefficients accel_coefficients_from_json(const nlohmann::json& j, std::str
                                     it.key()));
     }
     if (!it->is_number()) {
-      throw_input_error(source, 0, fmt::format("accelerometer coefficient '{}' must be a number", it.key()));
+      throw_input_error(source, 0,
+                        fmt::format("accelerometer coefficient '{}' must be a number", it.key()));
     }
     c[idx] = it->get<double>();
   }
   for (int i = Kax; i <= Eazy; ++i) {
     if (!j.contains(std::string(kAccelCoefficientNames[static_cast<std::size_t>(i)]))) {
-      throw_input_error(source, 0, fmt::format("missing accelerometer coefficient '{}'",
-                                               kAccelCoefficientNames[static_cast<std::size_t>(i)]));
+      throw_input_error(source, 0,
+                        fmt::format("missing accelerometer coefficient '{}'",
+                                    kAccelCoefficientNames[static_cast<std::size_t>(i)]));
     }
   }
   c.validate(source);

@@ -15,7 +15,8 @@ ImuCoefficients imu_coefficients_from_json(const nlohmann::json& j, std::string_
       if (it.key() != "gyro" && it.key() != "accel") {
         throw_input_error(source, 0,
                           "an IMU coefficients file has the objects 'gyro' and 'accel' only, "
-                          "found '" + it.key() + "'");
+                          "found '" +
+                              it.key() + "'");
       }
     }
     c.gyro = coefficients_from_json(j["gyro"], src + ": gyro");

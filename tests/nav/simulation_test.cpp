@@ -224,7 +224,7 @@ TEST(Navigate, BadInputsAndOptionsAreRejected) {
   o.alignment.align_s = 120.0;  // longer than the log
   EXPECT_THROW(navigate(log, o), InputError);
   o.alignment.align_s = 30.0;
-  log.dv_mps.resize(0, 0);  // no accelerometer
+  log.dv_mps.resize(3, 0);  // no accelerometer
   EXPECT_THROW(navigate(log, o), InputError);
 }
 

@@ -90,9 +90,10 @@ struct RawImuLog : ImuHeader {
 struct ImuLog {
   std::vector<double> t_s;      ///< time stamp at the end of each sample interval, s
   Eigen::Matrix3Xd dtheta_rad;  ///< angle increments, rad (column k = sample k)
-  Eigen::Matrix3Xd dv_mps;      ///< velocity increments, m/s (0 x 0 when there is no accelerometer)
-  double dt_s = 0.0;            ///< nominal sample interval, s
-  std::string source;           ///< file name, for messages
+  Eigen::Matrix3Xd
+      dv_mps;          ///< velocity increments, m/s (no columns when there is no accelerometer)
+  double dt_s = 0.0;   ///< nominal sample interval, s
+  std::string source;  ///< file name, for messages
   std::optional<Attitude> att0;
   std::optional<Eigen::Vector3d> vel0_enu;
   std::optional<Geodetic> pos0;

@@ -32,7 +32,8 @@ ImuCoefficients imu_coefficients_from_json(const nlohmann::json& j, std::string_
 ImuCoefficients read_imu_coefficients(const std::filesystem::path& path);
 /// {"gyro": ..., "accel": ...} (accel only when present); atomic, refuses to overwrite without
 /// `force`.
-void write_imu_coefficients(const std::filesystem::path& path, const ImuCoefficients& c, bool force);
+void write_imu_coefficients(const std::filesystem::path& path, const ImuCoefficients& c,
+                            bool force);
 nlohmann::ordered_json to_json(const ImuCoefficients& c);
 
 }  // namespace fogcal
