@@ -1,18 +1,61 @@
 // fogcal: FOG triad recalibration without a turntable, judged by navigation.
 #include <cstdio>
+#include <cstring>
 #include <exception>
+#include <string>
 
 #include <fmt/format.h>
 
 #include "cli_options.hpp"
 #include "commands.hpp"
 #include "fogcal/core/error.hpp"
+#include "fogcal/core/input_file.hpp"
+#include "fogcal/core/output_file.hpp"
+
+namespace {
+
+constexpr const char* kExitCodes =
+    "Exit codes: 0 done; 1 internal error (a bug, please report it); 2 usage (unknown command or "
+    "flag); 3 done with warnings under --strict; 4 bad input file or data; 5 option out of range.";
+
+/// `fogcal foo`: CLI11 would say "A subcommand is required"; name the unknown command instead.
+bool unknown_command(const CLI::App& app, int argc, char** argv) {
+  if (argc < 2 || argv[1][0] == '-') return false;
+  for (const CLI::App* sub : app.get_subcommands({})) {
+    if (sub->get_name() == argv[1]) return false;
+  }
+  std::string names;
+  for (const CLI::App* sub : app.get_subcommands({})) {
+    names += (names.empty() ? "" : ", ") + sub->get_name();
+  }
+  fmt::print(stderr, "error: unknown command '{}'; the commands are {}\nrun with --help\n", argv[1],
+             names);
+  return true;
+}
+
+/// Every --seed is a non-negative integer: CLI11 would wrap "-1" into 2^64 - 1.
+void check_seeds(CLI::App& app) {
+  if (CLI::Option* seed = app.get_option_no_throw("--seed")) seed->check(CLI::NonNegativeNumber);
+  for (CLI::App* sub : app.get_subcommands({})) check_seeds(*sub);
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{
       "fogcal - recalibrate the 12 static error coefficients of a FOG triad from multi-position "
       "static data (MCS-NAFSA, swarms, least squares), and judge them by navigating."};
   app.require_subcommand(1);
+  app.fallthrough();
+  app.footer(kExitCodes);
+  double max_input_gib = static_cast<double>(fogcal::kDefaultMaxInputBytes >> 30);
+  app.add_option("--max-input-gib", max_input_gib,
+                 "Largest input file read, GiB (a guard against reading devices or wrong files)")
+      ->check(CLI::Range(1e-6, 1e6))
+      ->capture_default_str();
+  app.parse_complete_callback([&max_input_gib] {
+    fogcal::set_max_input_bytes(static_cast<std::uintmax_t>(max_input_gib * (1u << 30)));
+  });
   app.set_version_flag("--version", "fogcal 0.1.0");
   CLI::App* simulate =
       app.add_subcommand("simulate", "Simulate static multi-position data or a trajectory");
@@ -27,8 +70,13 @@ int main(int argc, char** argv) {
   fogcal::cli::register_reproduce(app);
   fogcal::cli::register_allan(app);
   fogcal::cli::register_plan(app);
+  check_seeds(app);
+  if (unknown_command(app, argc, argv)) return fogcal::exit_codes::usage;
   try {
+    // Every output of the command is staged and renamed into place only when it succeeded.
+    fogcal::OutputTransaction outputs;
     app.parse(argc, argv);
+    outputs.commit();
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
@@ -38,11 +86,21 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     // Bad options: one `error:` line naming the option, then a pointer to --help.
     fmt::print(stderr, "error: {}\nrun with --help for the options\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
+    const bool bad_value = dynamic_cast<const CLI::ValidationError*>(&e) != nullptr ||
+                           dynamic_cast<const CLI::ConversionError*>(&e) != nullptr;
+    return bad_value ? fogcal::exit_codes::option : fogcal::exit_codes::usage;
+  } catch (const fogcal::InputError& e) {
     std::fflush(stdout);
     fmt::print(stderr, "error: {}\n", e.what());
-    return 1;
+    return fogcal::exit_codes::input;
+  } catch (const fogcal::OptionError& e) {
+    std::fflush(stdout);
+    fmt::print(stderr, "error: {}\n", e.what());
+    return fogcal::exit_codes::option;
+  } catch (const std::exception& e) {
+    std::fflush(stdout);
+    fmt::print(stderr, "error: internal: {}\n", e.what());
+    return fogcal::exit_codes::internal;
   }
   return fogcal::cli::exit_code();
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -52,6 +53,8 @@ void McsStudyOptions::validate() const {
 
 namespace {
 
+constexpr std::int64_t kMaxInt = std::numeric_limits<int>::max();
+
 const nlohmann::json& require_number(const nlohmann::json& j, const std::string& key,
                                      std::string_view source) {
   const nlohmann::json& v = j.at(key);
@@ -100,10 +103,13 @@ McsStudyOptions mcs_options_from_json(const nlohmann::json& j, std::string_view 
     if (j.contains("dwell_s")) {
       o.scenario.dwell_s = require_number(j, "dwell_s", source).get<double>();
     }
-    if (j.contains("runs")) o.runs = require_number(j, "runs", source).get<int>();
-    if (j.contains("seed")) o.seed = require_number(j, "seed", source).get<std::uint64_t>();
-    if (j.contains("max_cycles"))
-      tp.max_cycles = require_number(j, "max_cycles", source).get<int>();
+    if (j.contains("runs"))
+      o.runs = static_cast<int>(json_integer(j["runs"], source, "runs", 1, kMaxInt));
+    if (j.contains("seed")) o.seed = json_seed(j["seed"], source, "seed");
+    if (j.contains("max_cycles")) {
+      tp.max_cycles =
+          static_cast<int>(json_integer(j["max_cycles"], source, "max_cycles", 1, kMaxInt));
+    }
     if (j.contains("attitudes")) {
       o.scenario.attitudes = attitudes_from_spec(text("attitudes"), o.seed);
     }
@@ -187,8 +193,9 @@ GyroNoiseOptions gyro_noise_from_json(const nlohmann::json& n, std::string_view 
 }
 
 McsStudyOptions read_mcs_scenario(const std::filesystem::path& path, McsStudyOptions base) {
-  const nlohmann::json j = read_json_file(path);
-  return mcs_options_from_json(j, path.string(), std::move(base));
+  return with_json_errors(path.string(), [&] {
+    return mcs_options_from_json(read_json_file(path), path.string(), std::move(base));
+  });
 }
 
 McsStudyResult run_mcs_study(const McsStudyOptions& options, const StudyProgress& progress) {

@@ -55,7 +55,8 @@ Prior prior_from_json(const nlohmann::json& j, std::string_view source) {
 }
 
 Prior read_prior(const std::filesystem::path& path) {
-  return prior_from_json(read_json_file(path), path.string());
+  return with_json_errors(path.string(),
+                          [&] { return prior_from_json(read_json_file(path), path.string()); });
 }
 
 std::array<double, kNumCoefficients> box_half_widths(const Coefficients& preset, BoxKind box,

@@ -1,10 +1,28 @@
 #include "fogcal/core/error.hpp"
 
 #include <cmath>
+#include <string>
 
 #include <fmt/format.h>
 
 namespace fogcal {
+
+std::string printable(std::string_view text, std::size_t max_chars) {
+  std::string out;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (out.size() >= max_chars) {
+      out += fmt::format("... ({} bytes)", text.size());
+      break;
+    }
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c >= 0x20 && c < 0x7f) {
+      out += static_cast<char>(c);
+    } else {
+      out += fmt::format("\\x{:02X}", c);
+    }
+  }
+  return out;
+}
 
 void throw_input_error(std::string_view file, long line, std::string_view what) {
   if (line > 0) throw InputError(fmt::format("{}:{}: {}", file, line, what));

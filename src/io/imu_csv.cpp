@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "fogcal/core/error.hpp"
+#include "fogcal/core/input_file.hpp"
 #include "fogcal/core/output_file.hpp"
 #include "fogcal/io/imu_reader.hpp"
 #include "io/detail/imu_readers.hpp"
@@ -179,11 +180,7 @@ RawImuLog read_imu_csv(const std::filesystem::path& path) {
 }
 
 bool is_imu_csv(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return false;
-  std::string first;
-  std::getline(in, first);
-  return first.rfind(kMagic, 0) == 0;
+  return read_first_line(path).rfind(kMagic, 0) == 0;
 }
 
 void write_imu_csv(const std::filesystem::path& path, const RawImuLog& log, bool force) {

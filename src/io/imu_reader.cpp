@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "fogcal/core/error.hpp"
+#include "fogcal/core/input_file.hpp"
 #include "io/detail/imu_readers.hpp"
 
 namespace fogcal {
@@ -86,10 +87,8 @@ ImuFormat detect_imu_format(const std::filesystem::path& path) {
   if (ext == ".imu") return ImuFormat::psins;
   if (ext == ".bin" || ext == ".bin64") return ImuFormat::psins_bin64;
   if (ext == ".bin32") return ImuFormat::psins_bin32;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw_input_error(path.string(), 0, "no such file or not readable");
-  std::string first;
-  std::getline(in, first);
+  check_input_file(path);
+  const std::string first = read_first_line(path);
   if (first.rfind("# fogcal-imu", 0) == 0) return ImuFormat::imu_csv;
   return ImuFormat::increments;  // PSINS text is recognised by its .imu extension
 }

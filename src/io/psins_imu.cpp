@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "fogcal/core/error.hpp"
+#include "fogcal/core/input_file.hpp"
 #include "fogcal/core/output_file.hpp"
 #include "fogcal/geo/units.hpp"
 #include "fogcal/io/imu_reader.hpp"
@@ -117,10 +118,7 @@ class PsinsBinaryReader : public ImuReader {
     header_.kind = ImuKind::increment;
     header_.gyro_unit = GyroUnit::rad;
     header_.accel_unit = AccelUnit::mps;
-    std::error_code ec;
-    if (!std::filesystem::exists(path, ec)) throw_input_error(header_.source, 0, "no such file");
-    const auto size = std::filesystem::file_size(path, ec);
-    if (ec) throw_input_error(header_.source, 0, "cannot be read");
+    const auto size = check_input_file(path);
     if (size == 0 || size % record_ != 0) {
       throw_input_error(header_.source, 0,
                         fmt::format("{} bytes is not a whole number of {}-byte records (7 x "

@@ -10,6 +10,7 @@
 #include "fogcal/io/imu_reader.hpp"
 #include "fogcal/io/positions_csv.hpp"
 #include "fogcal/io/samples_csv.hpp"
+#include "io/detail/line_scanner.hpp"
 
 namespace fogcal {
 
@@ -28,12 +29,11 @@ StaticDataKind detect_static_data_kind(const std::filesystem::path& path) {
   if (ext == ".imu" || ext == ".bin" || ext == ".bin32" || ext == ".bin64") {
     return StaticDataKind::imu_log;
   }
-  std::ifstream in(path);
-  if (!in) throw_input_error(path.string(), 0, "no such file or not readable");
-  std::string line;
-  while (std::getline(in, line)) {
+  io::detail::LineScanner scan(path, 1u << 16);
+  std::string_view line;
+  while (scan.next(line)) {
     if (line.rfind("# fogcal-imu", 0) == 0) return StaticDataKind::imu_log;
-    if (line.empty() || line[0] == '#' || line == "\r") continue;
+    if (line.empty() || line[0] == '#') continue;
     if (line.rfind("position,", 0) == 0 || line.find(",dwell_s") != std::string::npos) {
       return StaticDataKind::positions_csv;
     }

@@ -56,7 +56,8 @@ Attitude TrajectoryLog::attitude_at(double t) const {
   const auto [i, w] = bracket(points_, t);
   const Attitude& a = points_[i].attitude;
   const Attitude& b = points_[i + 1].attitude;
-  auto lerp = [&](double x0, double x1) { return x0 + w * wrap_deg(x1 - x0); };
+  // A copy: clang before 16 cannot capture a structured binding.
+  auto lerp = [f = w](double x0, double x1) { return x0 + f * wrap_deg(x1 - x0); };
   return Attitude{lerp(a.roll_deg, b.roll_deg), lerp(a.pitch_deg, b.pitch_deg),
                   wrap_deg(lerp(a.yaw_deg, b.yaw_deg))};
 }

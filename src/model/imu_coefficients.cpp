@@ -36,7 +36,9 @@ ImuCoefficients imu_coefficients_from_json(const nlohmann::json& j, std::string_
 }
 
 ImuCoefficients read_imu_coefficients(const std::filesystem::path& path) {
-  return imu_coefficients_from_json(read_json_file(path), path.string());
+  return with_json_errors(path.string(), [&] {
+    return imu_coefficients_from_json(read_json_file(path), path.string());
+  });
 }
 
 nlohmann::ordered_json to_json(const ImuCoefficients& c) {

@@ -219,7 +219,8 @@ ImuNoiseModel noise_model_from_json(const json& j, std::string_view source) {
 }
 
 ImuNoiseModel read_noise_model(const std::filesystem::path& path) {
-  return noise_model_from_json(read_json_file(path), path.string());
+  return with_json_errors(
+      path.string(), [&] { return noise_model_from_json(read_json_file(path), path.string()); });
 }
 
 nlohmann::json to_json(const ImuNoiseModel& m) {

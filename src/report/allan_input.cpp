@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "fogcal/core/error.hpp"
+#include "fogcal/core/input_file.hpp"
 #include "fogcal/io/imu_log.hpp"
 #include "fogcal/io/imu_reader.hpp"
 #include "fogcal/io/samples_csv.hpp"
@@ -27,6 +28,7 @@ constexpr std::string_view kOutputUnitsNote =
 
 // The first line that is not blank and not a '#' comment.
 std::string first_data_line(const fs::path& path) {
+  check_input_file(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw_input_error(path.string(), 0, "no such file or not readable");
   std::string line;

@@ -170,50 +170,65 @@ void write_panels(const std::vector<const Figure*>& panels, const std::string& p
   }
   const bool multiplot = panels.size() > 1;
   std::vector<PanelColumns> cols;
-  write_text_file(files.csv, csv_text(panels, multiplot, &cols), force);
+  const std::string csv = csv_text(panels, multiplot, &cols);
 
-  const std::string csv_name = files.csv.filename().string();
-  std::string script;
-  const bool svg = files.image.extension() == ".svg";
-  script += fmt::format("set terminal {} size {},{} enhanced font 'Sans,10'{}\n",
-                        svg ? "svg" : "pngcairo", width_px, height_px,
-                        svg ? " background rgb 'white'" : "");
-  script += fmt::format("set output {}\n", quote(files.image.filename().string()));
-  script += "set datafile separator ','\n";
-  if (multiplot) {
-    const int c = std::max(1, columns);
-    const int r = (static_cast<int>(panels.size()) + c - 1) / c;
-    script += fmt::format("set multiplot layout {},{}{}\n", r, c,
-                          page_title.empty() ? "" : " title " + quote(page_title));
-  }
-  for (std::size_t p = 0; p < panels.size(); ++p) {
-    if (p > 0) {
-      // Back to the defaults between panels (reset keeps the terminal and the output).
-      script += "reset\nset datafile separator ','\n";
+  // The script, reading `csv_name` and writing `image_name` (both beside it).
+  auto script_for = [&](const std::string& csv_name, const std::string& image_name) {
+    std::string script;
+    const bool svg = files.image.extension() == ".svg";
+    script += fmt::format("set terminal {} size {},{} enhanced font 'Sans,10'{}\n",
+                          svg ? "svg" : "pngcairo", width_px, height_px,
+                          svg ? " background rgb 'white'" : "");
+    script += fmt::format("set output {}\n", quote(image_name));
+    script += "set datafile separator ','\n";
+    if (multiplot) {
+      const int c = std::max(1, columns);
+      const int r = (static_cast<int>(panels.size()) + c - 1) / c;
+      script += fmt::format("set multiplot layout {},{}{}\n", r, c,
+                            page_title.empty() ? "" : " title " + quote(page_title));
     }
-    script += panel_script(*panels[p], cols[p], csv_name);
-  }
-  if (multiplot) script += "unset multiplot\n";
-  write_text_file(files.script, script, force);
+    for (std::size_t p = 0; p < panels.size(); ++p) {
+      if (p > 0) {
+        // Back to the defaults between panels (reset keeps the terminal and the output).
+        script += "reset\nset datafile separator ','\n";
+      }
+      script += panel_script(*panels[p], cols[p], csv_name);
+    }
+    if (multiplot) script += "unset multiplot\n";
+    return script;
+  };
 
+  // gnuplot runs on private copies of the data and the script and draws into a fresh temporary
+  // image; the three files appear under their names only when all succeeded (and, inside a
+  // command, only when the whole command did).
+  ExternalOutputFile image(files.image, force);
+  const TempFile run_csv(files.csv), run_script(files.script);
+  {
+    std::ofstream(run_csv.path(), std::ios::binary) << csv;
+    std::ofstream(run_script.path(), std::ios::binary)
+        << script_for(run_csv.path().filename().string(), image.temp().filename().string());
+  }
   const fs::path dir = path.parent_path().empty() ? fs::path(".") : path.parent_path();
-  fs::path err = files.image;
-  err += ".err";
+  const TempFile err(fs::path(files.image) += ".err");
   const std::string cmd = fmt::format("cd {} && gnuplot {} 2> {}", shell_quote(dir.string()),
-                                      shell_quote(files.script.filename().string()),
-                                      shell_quote(err.filename().string()));
+                                      shell_quote(run_script.path().filename().string()),
+                                      shell_quote(err.path().filename().string()));
   const int rc = std::system(cmd.c_str());
   std::string err_text;
-  std::error_code ec;
-  if (fs::exists(err, ec)) {
-    std::ifstream in(err);
+  {
+    std::ifstream in(err.path());
     std::getline(in, err_text, '\0');
-    fs::remove(err, ec);
   }
-  if (rc != 0 || !fs::exists(files.image, ec)) {
+  std::error_code ec;
+  if (rc != 0 || !fs::exists(image.temp(), ec) || fs::file_size(image.temp(), ec) == 0) {
     throw InputError(fmt::format("{}: gnuplot failed (is gnuplot installed? `make deps`): {}",
-                                 files.image.string(), err_text));
+                                 files.image.string(), printable(err_text, 400)));
   }
+  image.commit();
+  write_text_file(files.csv, csv, force);
+  write_text_file(files.script,
+                  script_for(files.csv.filename().string(), files.image.filename().string()),
+                  force);
 }
 
 }  // namespace

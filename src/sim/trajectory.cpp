@@ -190,7 +190,7 @@ TrajectorySpec trajectory_from_json(const nlohmann::json& j, std::string_view so
     if (!ok) throw_input_error(src, 0, fmt::format("unknown key '{}'", key));
     (void)v;
   }
-  if (j.contains("name")) t.name = j.at("name").get<std::string>();
+  if (j.contains("name")) t.name = json_string(j.at("name"), src, "name");
   double lat_deg = t.origin.lat_deg(), lon_deg = t.origin.lon_deg(), h_m = t.origin.h_m;
   num(j, "lat_deg", lat_deg, "");
   num(j, "lon_deg", lon_deg, "");
@@ -270,7 +270,8 @@ TrajectorySpec trajectory_from_json(const nlohmann::json& j, std::string_view so
 }
 
 TrajectorySpec read_trajectory(const std::filesystem::path& path) {
-  return trajectory_from_json(read_json_file(path), path.string());
+  return with_json_errors(
+      path.string(), [&] { return trajectory_from_json(read_json_file(path), path.string()); });
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -257,7 +257,7 @@ TEST(CliAllanRefusals, MovingLogNamesTheTimeAndWritesNothing) {
   write_imu_csv(d / "moving.csv", simulated_log(kSamples, 22, 30.0, 400.0), true);
   const auto r = run_cli("allan " + (d / "moving.csv").string() + " --json " +
                          (d / "a.json").string() + " --plot " + (d / "a.png").string());
-  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_EQ(r.exit_code, 4) << r.output;
   EXPECT_EQ(error_lines(r.output), 1) << r.output;
   EXPECT_NE(r.output.find("the log is not static: it moves at t = 400 s"), std::string::npos)
       << r.output;
@@ -320,7 +320,7 @@ TEST(CliAllanRlg, RealLogIsNotStaticAndItsQuietPartHidesNAndB) {
   const auto d = cli_scratch("allan_rlg");
   // Whole log: disturbances of tens of deg/h from the first window on -> refused.
   auto r = run_cli("allan " + log + " --json " + (d / "all.json").string());
-  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_EQ(r.exit_code, 4) << r.output;
   EXPECT_NE(r.output.find("the log is not static: it moves at t = 0 s"), std::string::npos)
       << r.output;
   EXPECT_FALSE(fs::exists(d / "all.json"));

@@ -87,7 +87,7 @@ TEST(CliRecalibrate, AnyDeclaredUnit) {
     // Declared in the wrong unit: an error that says what the data look like.
     const std::string wrong = unit == "deg/h" ? "deg/s" : "deg/h";
     const auto bad = run_cli("recalibrate " + pos.string() + " --gyro-unit " + wrong);
-    EXPECT_EQ(bad.exit_code, 1) << bad.output;
+    EXPECT_EQ(bad.exit_code, 4) << bad.output;
     EXPECT_NE(bad.output.find("look like " + unit), std::string::npos) << bad.output;
   }
 }
@@ -98,7 +98,7 @@ TEST(CliRecalibrate, PresetInOtherUnitsIsAnErrorNamingTheImpliedK) {
   ASSERT_EQ(run_cli("simulate static --seed 2 --out " + pos.string()).exit_code, 0);
   const auto r = run_cli("recalibrate " + pos.string() + " --method nafsa --preset " +
                          scaled_truth(d, 1.0 / 645.0).string());
-  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_EQ(r.exit_code, 4) << r.output;
   EXPECT_NE(r.output.find("the data imply K = 6"), std::string::npos) << r.output;
 }
 
@@ -133,7 +133,7 @@ TEST(CliRecalibrate, RefusesSingleAttitudeAndDuplicatedData) {
   const std::string log = std::string(FOGCAL_SHARED_DIR) + "/data/psins/lasergyro.imu";
   if (!std::filesystem::exists(log)) GTEST_SKIP() << "no ../shared/data (the RLG log)";
   auto r = run_cli("recalibrate " + log);
-  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.exit_code, 4);
   EXPECT_NE(r.output.find("undetermined"), std::string::npos) << r.output;
   // Eight attitudes, each three times.
   const auto d = cli_scratch("recaldup");
@@ -150,10 +150,10 @@ TEST(CliRecalibrate, RefusesSingleAttitudeAndDuplicatedData) {
             0);
   const auto out = d / "never.json";
   r = run_cli("recalibrate " + (d / "dup.csv").string() + " --json " + out.string());
-  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_EQ(r.exit_code, 4) << r.output;
   EXPECT_FALSE(std::filesystem::exists(out));
   r = run_cli("recalibrate " + (d / "dup.csv").string() + " --method warp");
-  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.exit_code, 5);  // an unknown method is an option out of range
 }
 
 TEST(CliMcs, SmallStudyWritesTableAndJson) {

@@ -66,7 +66,7 @@ TEST(CliInspect, BadInputsNameTheFileAndLine) {
     f << "position,dwell_s,Ngx,Ngy,Ngz\nP1,300,1,2,3\nP2,300,1,x,3\n";
   }
   auto r = run_cli("inspect " + (d / "bad.csv").string());
-  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.exit_code, 4);
   EXPECT_NE(r.output.find("bad.csv:3"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("error:"), std::string::npos) << r.output;
   r = run_cli("inspect " + (d / "missing.csv").string());

@@ -4,11 +4,22 @@
 /// `error: ...` and a non-zero exit.
 #pragma once
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 
 namespace fogcal {
+
+/// The CLI's exit codes, one per class of outcome (README "Exit codes", `fogcal --help`).
+namespace exit_codes {
+inline constexpr int ok = 0;        ///< done
+inline constexpr int internal = 1;  ///< an unexpected failure inside fogcal (a bug: report it)
+inline constexpr int usage = 2;     ///< the command line cannot be parsed (unknown command, flag)
+inline constexpr int warning = 3;   ///< done, with warnings, and `--strict` was given
+inline constexpr int input = 4;     ///< an input file or data set cannot be used (InputError)
+inline constexpr int option = 5;    ///< an option value is out of range (OptionError)
+}  // namespace exit_codes
 
 /// A file or data set that cannot be used: the message names the file and, where it applies,
 /// the line and field, and says what was expected.
@@ -22,6 +33,10 @@ class OptionError : public std::invalid_argument {
  public:
   using std::invalid_argument::invalid_argument;
 };
+
+/// `text` fit to be echoed in one message line: control and non-ASCII bytes as \xNN, at most
+/// `max_chars` characters kept, then "... (N bytes)".
+std::string printable(std::string_view text, std::size_t max_chars = 48);
 
 /// "file:line: what" (line <= 0 omits the line).
 [[noreturn]] void throw_input_error(std::string_view file, long line, std::string_view what);

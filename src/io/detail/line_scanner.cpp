@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "fogcal/core/error.hpp"
+#include "fogcal/core/input_file.hpp"
 
 namespace fogcal::io::detail {
 
@@ -58,12 +59,9 @@ bool parse_double(std::string_view text, double& value) {
 }
 
 LineScanner::LineScanner(const fs::path& path, std::size_t buffer_bytes) : source_(path.string()) {
-  std::error_code ec;
-  if (!fs::exists(path, ec)) throw_input_error(source_, 0, "no such file");
-  if (fs::is_directory(path, ec)) throw_input_error(source_, 0, "is a directory, not a file");
+  file_bytes_ = static_cast<std::size_t>(check_input_file(path));
   file_ = std::fopen(path.c_str(), "rb");
   if (file_ == nullptr) throw_input_error(source_, 0, "cannot be opened for reading");
-  file_bytes_ = static_cast<std::size_t>(fs::file_size(path, ec));
   buf_.resize(std::max<std::size_t>(buffer_bytes, 4096));
 }
 
@@ -80,7 +78,15 @@ bool LineScanner::refill() {
     begin_ = 0;
     end_ = tail;
   }
-  if (end_ == buf_.size()) buf_.resize(2 * buf_.size());
+  if (end_ == buf_.size()) {
+    if (buf_.size() >= kMaxLineBytes) {
+      throw_input_error(source_, line_ + 1,
+                        fmt::format("a line longer than {} MiB: not a text log (a binary file? "
+                                    "then give its --format)",
+                                    kMaxLineBytes >> 20));
+    }
+    buf_.resize(2 * buf_.size());
+  }
   const std::size_t got = std::fread(buf_.data() + end_, 1, buf_.size() - end_, file_);
   if (got == 0) {
     if (std::ferror(file_)) throw_input_error(source_, line_ + 1, "read error");
@@ -89,6 +95,15 @@ bool LineScanner::refill() {
   }
   end_ += got;
   return true;
+}
+
+std::string_view LineScanner::first_line_fix(std::string_view line) {
+  // A UTF-8 byte-order mark (spreadsheet exports) is not part of the first field.
+  if (line_ == 1 && line.substr(0, 3) == "\xEF\xBB\xBF") {
+    line.remove_prefix(3);
+    current_ = line;
+  }
+  return line;
 }
 
 bool LineScanner::next(std::string_view& line) {
@@ -105,7 +120,7 @@ bool LineScanner::next(std::string_view& line) {
       begin_ = at + 1;
       ++line_;
       unterminated_ = false;
-      line = current_;
+      line = first_line_fix(current_);
       return true;
     }
     const std::size_t offset = end_ - begin_;
@@ -121,7 +136,7 @@ bool LineScanner::next(std::string_view& line) {
   begin_ = end_;
   ++line_;
   unterminated_ = true;
-  line = current_;
+  line = first_line_fix(current_);
   return true;
 }
 
@@ -140,8 +155,9 @@ void LineScanner::fail_at(std::string_view token, std::string_view what) const {
 double LineScanner::number(std::string_view token, std::string_view what) const {
   double v = 0.0;
   if (!parse_double(token, v)) {
-    fail_at(token, fmt::format("{}expected a finite number, got '{}'",
-                               what.empty() ? "" : fmt::format("{}: ", what), trim(token)));
+    fail_at(token,
+            fmt::format("{}expected a finite number, got '{}'",
+                        what.empty() ? "" : fmt::format("{}: ", what), printable(trim(token))));
   }
   return v;
 }

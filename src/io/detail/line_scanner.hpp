@@ -62,6 +62,8 @@ class LineScanner {
 
  private:
   bool refill();
+  std::string_view first_line_fix(std::string_view line);
+  static constexpr std::size_t kMaxLineBytes = std::size_t{64} << 20;
   std::string source_;
   std::FILE* file_ = nullptr;
   std::vector<char> buf_;
