@@ -113,7 +113,7 @@ fogcal_add_module(io PUBLIC_DEPS fogcal_model PRIVATE_DEPS fmt::fmt)
 fogcal_add_module(sim PUBLIC_DEPS fogcal_model fogcal_io fogcal_noise PRIVATE_DEPS fmt::fmt)
 fogcal_add_module(optim PUBLIC_DEPS fogcal_core PRIVATE_DEPS Pagmo::pagmo Ceres::ceres fmt::fmt TBB::tbb)
 fogcal_add_module(nav PUBLIC_DEPS fogcal_model fogcal_io PRIVATE_DEPS fmt::fmt TBB::tbb)
-fogcal_add_module(calib PUBLIC_DEPS fogcal_model fogcal_io fogcal_sim fogcal_optim
+fogcal_add_module(calib PUBLIC_DEPS fogcal_model fogcal_io fogcal_sim fogcal_optim fogcal_nav
                   PRIVATE_DEPS Ceres::ceres fmt::fmt TBB::tbb)
 fogcal_add_module(report PUBLIC_DEPS fogcal_calib fogcal_nav fogcal_optim fogcal_noise PRIVATE_DEPS fmt::fmt TBB::tbb)
 

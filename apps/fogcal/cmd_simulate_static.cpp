@@ -12,6 +12,7 @@
 #include "fogcal/model/coefficients.hpp"
 #include "fogcal/sim/attitudes.hpp"
 #include "fogcal/sim/static_simulator.hpp"
+#include "imu_flags.hpp"
 
 namespace fogcal::cli {
 
@@ -23,6 +24,7 @@ struct SimulateStaticArgs {
   double quantisation = 0.0, spike_probability = 0.0;
   bool no_noise = false, force = false;
   NoiseFlags noise;
+  RotationFlags rotations;
   StaticSimOptions o;
 };
 
@@ -34,6 +36,12 @@ void run(SimulateStaticArgs& a, const CLI::App& sub) {
   o.noise = a.no_noise ? GyroNoiseOptions::none() : a.noise.options(sub);
   o.noise.quantisation = a.quantisation;
   o.noise.spike_probability = a.spike_probability;
+  if (a.rotations.enabled) {
+    if (!o.samples) throw_option_error("--rotations", "simulates raw samples: add --samples");
+    fmt::print("{}\n", a.rotations.run(o, a.positions == "24", a.no_noise, sub, a.noise.file, a.out,
+                                       a.force));
+    return;
+  }
   o.validate();
   check_output_path(a.out, a.force);
   const StaticSimResult r = simulate_static(o);
@@ -77,6 +85,7 @@ void register_simulate_static(CLI::App& simulate) {
                   "Outlier spike probability per sample (samples mode)")
       ->capture_default_str();
   sub->add_flag("--no-noise", a->no_noise, "Noise-free data");
+  a->rotations.add(*sub);
   sub->add_option("--out", a->out, "Output CSV (positions, or samples with --samples)")->required();
   sub->add_flag("--force", a->force, "Overwrite an existing output");
   sub->callback([a, sub] { run(*a, *sub); });

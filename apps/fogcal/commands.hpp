@@ -11,6 +11,7 @@ void register_simulate_trajectory(CLI::App& simulate);
 void register_inspect(CLI::App& app);
 void register_optimise(CLI::App& app);
 void register_recalibrate(CLI::App& app);
+void register_calibrate(CLI::App& app);
 void register_mcs(CLI::App& app);
 void register_navigate(CLI::App& app);
 void register_reproduce(CLI::App& app);

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   fogcal::cli::register_inspect(app);
   fogcal::cli::register_optimise(app);
   fogcal::cli::register_recalibrate(app);
+  fogcal::cli::register_calibrate(app);
   fogcal::cli::register_mcs(app);
   fogcal::cli::register_navigate(app);
   fogcal::cli::register_reproduce(app);

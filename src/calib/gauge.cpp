@@ -2,8 +2,7 @@
 
 #include <cmath>
 
-#include <Eigen/SVD>
-
+#include "fogcal/calib/information.hpp"
 #include "fogcal/core/error.hpp"
 
 namespace fogcal::calib {
@@ -57,23 +56,13 @@ Eigen::Matrix<double, kNumCoefficients, kNumGauge> antisymmetric_directions() {
 }
 
 GaugeCovariance gauge_covariance(const Eigen::MatrixXd& j, std::string_view what) {
-  const Eigen::VectorXd scale = j.colwise().norm().transpose();
-  if (j.cols() != kNumObservable || !(scale.minCoeff() > 0.0)) {
+  if (j.cols() != kNumObservable) {
     throw_input_error(what, 0, "a combination has no influence on the residuals");
   }
-  const Eigen::MatrixXd js = j * scale.cwiseInverse().asDiagonal();
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd(js, Eigen::ComputeThinV);
-  const Eigen::VectorXd sv = svd.singularValues();
-  if (sv.size() < kNumObservable || sv[kNumObservable - 1] < 1e-9 * sv[0]) {
-    throw_input_error(what, 0,
-                      "the Fisher information of the 9 observable combinations is singular "
-                      "(degenerate attitude set)");
-  }
-  const Eigen::MatrixXd V = svd.matrixV();
-  const Eigen::MatrixXd cov_s =
-      V * sv.array().square().inverse().matrix().asDiagonal() * V.transpose();
   GaugeCovariance g;
-  g.covariance = scale.cwiseInverse().asDiagonal() * cov_s * scale.cwiseInverse().asDiagonal();
+  g.covariance = inverse_information(j, what,
+                                     "the Fisher information of the 9 observable combinations is "
+                                     "singular (degenerate attitude set)");
   g.std_observable = g.covariance.diagonal().cwiseSqrt();
   for (int i = 0; i < 6; ++i) g.std_coefficients[static_cast<std::size_t>(i)] = g.std_observable[i];
   for (int pair = 0; pair < 3; ++pair) {

@@ -24,6 +24,7 @@
 #include "fogcal/io/imu_log.hpp"
 #include "fogcal/io/trajectory_log.hpp"
 #include "fogcal/model/coefficients.hpp"
+#include "fogcal/sim/accel_noise.hpp"
 #include "fogcal/sim/gyro_noise.hpp"
 #include "fogcal/sim/trajectory.hpp"
 
@@ -32,7 +33,8 @@ namespace fogcal {
 struct AccelErrorOptions {
   Eigen::Vector3d bias_ug{30.0, -20.0, 40.0};  ///< constant bias per axis, ug (1 ug = 9.80665e-6)
   Eigen::Vector3d scale_ppm{20.0, -15.0, 10.0};
-  double vrw_ug_rthz = 10.0;  ///< white noise density, ug/sqrt(Hz)
+  /// White noise density, ug/sqrt(Hz) (default: sim/accel_noise.hpp).
+  double vrw_ug_rthz = AccelNoiseOptions::kDefaultVrwUgRtHz;
 
   void validate() const;
   static AccelErrorOptions none();

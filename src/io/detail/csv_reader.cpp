@@ -24,7 +24,10 @@ CsvReader::CsvReader(const std::filesystem::path& path, const std::vector<std::s
   }
   if (scanner_.line_number() == 0 || skip(line)) scanner_.fail("empty file (no header row)");
   split(line, ',', fields_);
-  for (const auto f : fields_) header_.emplace_back(f);
+  for (const auto f : fields_) {
+    header_.emplace_back(f);
+    what_.push_back(fmt::format("column '{}'", f));
+  }
   std::vector<std::string> missing;
   for (const auto& name : required) {
     if (column(name) < 0) missing.push_back(name);
@@ -72,8 +75,7 @@ bool CsvReader::next() {
 }
 
 double CsvReader::number(int c) const {
-  return scanner_.number(field(c),
-                         fmt::format("column '{}'", header_[static_cast<std::size_t>(c)]));
+  return scanner_.number(field(c), what_[static_cast<std::size_t>(c)]);
 }
 
 }  // namespace fogcal::io::detail

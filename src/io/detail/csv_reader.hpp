@@ -44,6 +44,7 @@ class CsvReader {
  private:
   LineScanner scanner_;
   std::vector<std::string> header_;
+  std::vector<std::string> what_;  ///< "column 'name'" per column, for error messages
   std::vector<std::string_view> fields_;
   std::size_t rows_ = 0;
 };

@@ -1,0 +1,93 @@
+// fogcal calibrate: both triads of an IMU from one hand-rotated multi-position log, through
+// the library's facade (calib/imu_calibration.hpp).
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "cli_options.hpp"
+#include "commands.hpp"
+#include "fogcal/calib/imu_calibration.hpp"
+#include "fogcal/core/output_file.hpp"
+#include "fogcal/report/progress_bar.hpp"
+#include "imu_flags.hpp"
+
+namespace fogcal::cli {
+
+namespace {
+
+struct CalibrateArgs {
+  std::string file, preset, json, out, table;
+  double lat_deg = std::nan(""), height_m = 0.0;
+  std::vector<std::string> sources{"norm", "vertical", "rotation"};
+  bool strict = false, force = false, hold_quadratic = false;
+  NoiseFlags noise;
+  AccelNoiseFlags accel_noise;
+  calib::ImuCalibrationOptions o;
+};
+
+void run(CalibrateArgs& a, const CLI::App& sub) {
+  for (const std::string& p : {a.json, a.out, a.table}) {
+    if (!p.empty()) check_output_path(p, a.force);
+  }
+  a.o.sources = calib::SourceSet::parse(a.sources, "--sources");
+  if (!std::isnan(a.lat_deg)) a.o.site = Geodetic::from_degrees(a.lat_deg, 0.0, a.height_m);
+  if (!a.preset.empty()) a.o.preset = read_imu_coefficients(a.preset);
+  a.o.solve.lm.noise = a.noise.options(sub);
+  a.o.solve.accel_noise = a.accel_noise.options(sub, a.noise.file);
+  a.o.solve.estimate_quadratic = !a.hold_quadratic;
+  report::ProgressBar bar("calibrate");
+  const calib::ImuCalibrationReport r = calib::calibrate_imu_file(a.file, a.o, [&](double f) {
+    std::fputs(bar.update(static_cast<int>(std::lround(100.0 * f)), 100).c_str(), stderr);
+  });
+  std::fputs(bar.finish().c_str(), stderr);
+  const std::string text = r.brief_report();
+  fmt::print("{}", text);
+  if (!a.json.empty()) write_text_file(a.json, r.to_json().dump(2) + "\n", a.force);
+  if (!a.table.empty()) write_text_file(a.table, text, a.force);
+  if (!a.out.empty()) write_imu_coefficients(a.out, r.estimate, a.force);
+  exit_code() = r.exit_code(a.strict);
+}
+
+}  // namespace
+
+void register_calibrate(CLI::App& app) {
+  auto a = std::make_shared<CalibrateArgs>();
+  auto* sub = app.add_subcommand(
+      "calibrate",
+      "Calibrate gyros and accelerometers from one hand-rotated multi-position log (no "
+      "turntable): Earth-rate norm, verticals and the rotations between the dwells");
+  sub->add_option("FILE", a->file, "Samples CSV (t,Ngx,Ngy,Ngz,ax,ay,az) or IMU log")
+      ->required()
+      ->check(CLI::ExistingFile);
+  add_imu_input_options(*sub, a->o.input);
+  sub->add_option("--lat", a->lat_deg, "Latitude, deg (default: the log header's)");
+  sub->add_option("--height", a->height_m, "Height above the ellipsoid, m")->capture_default_str();
+  sub->add_option("--sources", a->sources, "Gyro information used: norm,vertical,rotation")
+      ->delimiter(',')
+      ->check(CLI::IsMember(enum_names(calib::kSourceNames)))
+      ->capture_default_str();
+  sub->add_option("--preset", a->preset,
+                  "Preset IMU coefficients JSON {gyro, accel} (start and held values; default: "
+                  "ideal triads)")
+      ->check(CLI::ExistingFile);
+  sub->add_option("--min-dwell", a->o.dwells.min_dwell_s, "Shortest dwell averaged, s")
+      ->capture_default_str();
+  add_enum(*sub, "--weights", a->o.solve.lm.weighting, calib::kWeightingNames,
+           "Full covariance (generalised least squares), variances only, or none");
+  sub->add_flag("--hold-quadratic", a->hold_quadratic,
+                "Hold the accelerometer quadratic terms K2 at the preset");
+  a->noise.add(*sub, "for the weights and the bounds");
+  a->accel_noise.add(*sub, "for the weights and the bounds");
+  sub->add_option("--json", a->json, "Write the result JSON here");
+  sub->add_option("--out", a->out, "Write the IMU coefficients file here (navigate reads it)");
+  sub->add_option("--table", a->table, "Write the text report (markdown) here");
+  sub->add_flag("--strict", a->strict, "Exit with code 3 when there are warnings");
+  sub->add_flag("--force", a->force, "Overwrite existing output files");
+  sub->callback([a, sub] { run(*a, *sub); });
+}
+
+}  // namespace fogcal::cli

@@ -1,0 +1,86 @@
+/// @file
+/// A hand-rotated multi-position IMU log cut into what calibration uses (spec/full-imu.md): the
+/// static dwells, each reduced to the robust mean outputs of both triads, and the transitions
+/// between consecutive dwells, each kept whole as the gyro samples that carry the rotation.
+///
+/// Dwells: by the `position` labels of a samples CSV when it has them (each contiguous run of a
+/// label other than "" and "transition" is a dwell), otherwise by the static-segment detector
+/// of io/static_segments.hpp on the gyro rates (runs of steady 1 s windows, at least
+/// `segments.min_duration_s` long, trimmed by one window at both ends: the averaged part is
+/// truly static). Means: robust_mean (median, outlier rejection) per triad.
+///
+/// Transition k -> k+1: the samples from `margin_samples` before the end of dwell k's averaged
+/// part to `margin_samples` after the start of dwell k+1's, i.e. it starts and ends inside the
+/// static parts so that no motion is lost; plus the sample before it (the coning term's
+/// history). Every time step inside it must be the nominal interval +-`step_tolerance`: a gap or
+/// a sample-rate change there would lose or mis-scale part of the rotation.
+///
+/// Refused (InputError naming the file and saying what was expected): fewer than `min_dwells`
+/// dwells, a dwell shorter than `min_dwell_s`, a transition with a gap or a rate change.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "fogcal/geo/geodetic.hpp"
+#include "fogcal/io/imu_log.hpp"
+#include "fogcal/io/imu_samples.hpp"
+#include "fogcal/io/static_segments.hpp"
+
+namespace fogcal {
+
+struct ImuDwell {
+  std::string label;
+  double start_s = 0.0;  ///< start of the averaged part, s from the start of the log
+  double dwell_s = 0.0;  ///< length of the averaged part, s
+  Eigen::Vector3d gyro = Eigen::Vector3d::Zero();   ///< mean gyro rate, FOG model input units
+  Eigen::Vector3d accel = Eigen::Vector3d::Zero();  ///< mean specific force, m/s^2
+  std::size_t begin = 0, end = 0;                   ///< averaged samples [begin, end) of the log
+};
+
+/// The gyro samples of the transition from dwell `from` to dwell `from + 1`.
+struct ImuTransition {
+  int from = 0;
+  double start_s = 0.0;  ///< start of the first integrated sample interval, s from the log start
+  double dt_s = 0.0;     ///< sample interval
+  /// 3 x (n + 1) rates in the FOG model's input units: column 0 is the sample before the
+  /// integrated ones (history of the coning term only), columns 1..n are integrated.
+  Eigen::Matrix3Xd gyro;
+
+  int samples() const { return static_cast<int>(gyro.cols()) - 1; }
+  double duration_s() const { return samples() * dt_s; }
+};
+
+struct ImuDwellData {
+  std::string source;
+  GyroUnit gyro_unit = GyroUnit::counts;  ///< counts (raw outputs) or deg/h
+  bool has_accel = true;
+  double dt_s = 0.0;
+  std::optional<Geodetic> site;  ///< from the log header, when it has one
+  std::vector<ImuDwell> dwells;  ///< in time order
+  /// Between consecutive dwells, in order (transitions[k].from == k); empty when the data come
+  /// without samples (means only).
+  std::vector<ImuTransition> transitions;
+
+  int size() const { return static_cast<int>(dwells.size()); }
+  /// InputError naming `source` when the arrays disagree (transition order, sample counts).
+  void check_consistent() const;
+};
+
+struct DwellExtractionOptions {
+  StaticSegmentOptions segments;  ///< the detector, for logs without labels
+  double min_dwell_s = 30.0;      ///< shorter dwells cannot be averaged: refused
+  int min_dwells = 9;
+  int margin_samples = 10;       ///< transition ends inside the static parts, samples
+  double step_tolerance = 0.25;  ///< relative deviation of a time step inside a transition
+  void validate() const;         ///< OptionError naming the field
+};
+
+/// Cuts a log into dwells and transitions (see the file comment).
+ImuDwellData extract_imu_dwells(const ImuSamples& log, const DwellExtractionOptions& options = {});
+
+}  // namespace fogcal

@@ -1,0 +1,92 @@
+/// @file
+/// A raw IMU log in memory for calibration (`fogcal calibrate`, calib/imu_calibration.hpp): per
+/// sample the gyro output as a rate in the FOG model's input units and the accelerometer output
+/// as a specific force in m/s^2, whatever the file's format.
+///
+/// Sources: the samples CSV (io/samples_csv.hpp, `t,Ngx,Ngy,Ngz[,ax,ay,az][,position]`, gyro in
+/// a declared unit, accelerometers in m/s^2 or g) and every IMU log of io/imu_reader.hpp (fogcal
+/// IMU CSV, PSINS text, PSINS binary float32/float64, FRD increments), whose headers state their
+/// units. A positions CSV holds no samples and is refused.
+///
+/// Conversions of sample k with the nominal interval dt:
+///   gyro   gyro_model_rate(header, g_k, dt) (io/imu_log.hpp): output units for raw counts,
+///          deg/h for physical units (angle increments are divided by dt);
+///   accel  accel_increment_mps(header, a_k, dt) / dt, m/s^2 (g times 9.80665, increments / dt).
+/// The nominal interval is the mean of the time steps within +-25 % of the median step (gaps
+/// excluded). It is exact for uniformly sampled logs whatever the rounding of the stamps (a
+/// samples CSV carries 10 significant digits, a float32 PSINS log about 7), and it matters: the
+/// transitions are integrated with it, and 1e-6 relative is 0.3 arcsec over a 90 deg turn.
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "fogcal/core/enum_names.hpp"
+#include "fogcal/geo/geodetic.hpp"
+#include "fogcal/io/imu_log.hpp"
+#include "fogcal/io/samples.hpp"
+#include "fogcal/model/static_positions.hpp"
+
+namespace fogcal {
+
+/// The formats `calibrate` reads: the samples CSV and every IMU log format.
+enum class LogFormat {
+  automatic,
+  samples_csv,
+  imu_csv,
+  psins,
+  psins_bin32,
+  psins_bin64,
+  increments
+};
+inline constexpr EnumTable<LogFormat, 7> kLogFormatNames{{{LogFormat::automatic, "auto"},
+                                                          {LogFormat::samples_csv, "samples-csv"},
+                                                          {LogFormat::imu_csv, "imu-csv"},
+                                                          {LogFormat::psins, "psins"},
+                                                          {LogFormat::psins_bin32, "psins-bin32"},
+                                                          {LogFormat::psins_bin64, "psins-bin64"},
+                                                          {LogFormat::increments, "increments"}}};
+
+struct ImuSamplesOptions {
+  LogFormat format = LogFormat::automatic;  ///< auto: by extension and first line
+  /// Samples CSV: the unit of the gyro columns (IMU logs state their own).
+  GyroUnit gyro_unit = GyroUnit::counts;
+  /// Samples CSV: each gyro value is the increment over its sample interval, not a rate.
+  bool increments = false;
+  /// Samples CSV: the unit of the ax,ay,az columns, m/s^2 or g (IMU logs state their own).
+  AccelUnit accel_unit = AccelUnit::mps2;
+  void validate() const;  ///< OptionError naming the field
+};
+
+struct ImuSamples {
+  std::string source;  ///< file name, for messages
+  std::string format;  ///< the format's name (kLogFormatNames)
+  std::vector<double> t_s;
+  OutputMatrix gyro;   ///< n x 3, the FOG model's input units (see gyro_unit)
+  OutputMatrix accel;  ///< n x 3, m/s^2; 0 rows when the log has no accelerometer data
+  std::optional<std::vector<std::string>> labels;  ///< position label per sample (samples CSV)
+  GyroUnit gyro_unit = GyroUnit::counts;           ///< counts (raw outputs) or deg/h
+  double dt_s = 0.0;                               ///< nominal sample interval
+  std::optional<Geodetic> site;                    ///< from the log header when it has one
+
+  std::size_t size() const { return t_s.size(); }
+  bool has_accel() const { return accel.rows() > 0 && accel.rows() == gyro.rows(); }
+};
+
+/// The nominal interval of a series of time stamps (see the file comment); InputError naming
+/// `source` for fewer than 2 stamps or a non-positive median step.
+double nominal_interval(const std::vector<double>& t_s, std::string_view source);
+
+/// A samples CSV log in the units `options` declare (taken by value: its arrays are moved).
+ImuSamples imu_samples_from_log(SampleLog log, const ImuSamplesOptions& options);
+/// An IMU log in the units its header states.
+ImuSamples imu_samples_from_log(const RawImuLog& log);
+/// Reads any supported log (InputError naming the file for an unreadable file, a positions
+/// CSV, or non-finite values; the readers' own errors pass through).
+ImuSamples load_imu_samples(const std::filesystem::path& path, const ImuSamplesOptions& options);
+
+}  // namespace fogcal

@@ -1,0 +1,541 @@
+#include "fogcal/calib/imu_calibration.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+#include <Eigen/Geometry>
+
+#include "fogcal/core/error.hpp"
+#include "fogcal/geo/earth.hpp"
+#include "fogcal/geo/units.hpp"
+
+namespace fogcal::calib {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kReducedChi2Low = 0.2;
+constexpr double kReducedChi2High = 5.0;
+constexpr double kOutlierSigma = 5.0;
+
+nlohmann::ordered_json num(double v) {
+  return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
+}
+
+template <std::size_t N, typename Names>
+nlohmann::ordered_json object_of(const std::array<double, N>& v, const Names& names) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  for (std::size_t i = 0; i < N; ++i) j[std::string(names[i])] = num(v[i]);
+  return j;
+}
+
+constexpr std::array<std::string_view, 3> kSumNames = {"Egxy+Egyx", "Egxz+Egzx", "Egyz+Egzy"};
+
+nlohmann::ordered_json spread_json(const CoefficientSpread& s, bool accel) {
+  nlohmann::ordered_json j;
+  j["gyro"] = object_of(s.gyro, kCoefficientNames);
+  j["gyro_sums"] = object_of(s.gyro_sums, kSumNames);
+  j["accel"] = accel ? object_of(s.accel, kAccelCoefficientNames) : nlohmann::ordered_json(nullptr);
+  return j;
+}
+
+std::string names_of(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& n : v) {
+    if (!s.empty()) s.push_back(' ');
+    s.append(n);
+  }
+  return s;
+}
+
+double coefficient_at(const ImuCoefficients& c, int index) {
+  if (index < kNumCoefficients) return c.gyro[index];
+  return c.accel ? (*c.accel)[index - kNumCoefficients] : kNaN;
+}
+
+std::string coefficient_name(int index) {
+  return std::string(
+      index < kNumCoefficients
+          ? kCoefficientNames[static_cast<std::size_t>(index)]
+          : kAccelCoefficientNames[static_cast<std::size_t>(index - kNumCoefficients)]);
+}
+
+double spread_at(const CoefficientSpread& s, int index) {
+  return index < kNumCoefficients ? s.gyro[static_cast<std::size_t>(index)]
+                                  : s.accel[static_cast<std::size_t>(index - kNumCoefficients)];
+}
+
+// A table cell " value |" ("—" when not determined).
+std::string cell(double v) {
+  return std::isfinite(v) ? fmt::format(" {:.3g} |", v) : std::string(" — |");
+}
+
+// Notes on what was held, and why.
+void explain_held(const SourceSetAnalysis& a, bool has_accel, std::vector<std::string>& notes) {
+  std::vector<std::string> anti, accel_e, quad, other;
+  for (int i = 0; i < kNumImuParameters; ++i) {
+    if (a.estimated[static_cast<std::size_t>(i)]) continue;
+    const std::string n(imu_parameter_name(i));
+    if (i >= 9 && i < 12) {
+      anti.push_back(n);
+    } else if (i >= kAccelOffset + Eayx && i <= kAccelOffset + Eazy) {
+      accel_e.push_back(n);
+    } else if (i >= kAccelOffset + K2ax) {
+      quad.push_back(n);
+    } else if (i < kAccelOffset || has_accel) {
+      other.push_back(n);
+    }
+  }
+  if (!anti.empty()) {
+    notes.push_back(fmt::format(
+        "{} held at the preset: {} cannot see a rotation of the gyro triad (only the sums "
+        "Egij+Egji are estimated); the vertical or rotation sources reference the gyro to the "
+        "accelerometer frame",
+        names_of(anti), a.sources.name()));
+  }
+  if (!accel_e.empty() && has_accel) {
+    notes.push_back(fmt::format(
+        "{} held at the preset: the gravity norm alone does not determine the accelerometer "
+        "misalignments on this schedule (gravity along body axes only moves |f| to second "
+        "order); the vertical and rotation sources do",
+        names_of(accel_e)));
+  }
+  if (!quad.empty() && has_accel) {
+    notes.push_back(fmt::format(
+        "{} held at the preset: these sources do not determine the quadratic terms on this "
+        "schedule (with gravity +-g along an axis, K2 g^2 acts as one more bias; the rotation "
+        "source separates them through the tilts the biases cause when the axis is horizontal)",
+        names_of(quad)));
+  }
+  if (!other.empty()) {
+    notes.push_back(
+        fmt::format("{} held at the preset: the data determine them less well than "
+                    "the prior does",
+                    names_of(other)));
+  }
+}
+
+void check_units(const ImuDwellData& d, const ImuCoefficients& p, double gravity, double tol) {
+  double gyro = 0.0, accel = 0.0;
+  for (const ImuDwell& w : d.dwells) {
+    gyro += w.gyro.norm();
+    accel += w.accel.norm();
+  }
+  gyro /= d.size();
+  accel /= d.size();
+  const double k = (p.gyro[Kgx] + p.gyro[Kgy] + p.gyro[Kgz]) / 3.0;
+  const double ratio = gyro / (k * wgs84::kEarthRateDph);
+  if (std::abs(ratio - 1.0) > tol) {
+    throw_input_error(
+        d.source, 0,
+        fmt::format("the gyro outputs' mean norm at the dwells, {:.6g} {}, is {:.4g} x K w_ie for "
+                    "the preset's K = {:.6g}: expected 1 +- {} (a preset in other units, or "
+                    "outputs in other units than declared: --gyro-unit); the data imply K = {:.6g}",
+                    gyro, to_string(d.gyro_unit), ratio, k, tol, gyro / wgs84::kEarthRateDph));
+  }
+  if (d.has_accel && p.accel) {
+    const double ka = ((*p.accel)[Kax] + (*p.accel)[Kay] + (*p.accel)[Kaz]) / 3.0;
+    const double ra = accel / (ka * gravity);
+    if (std::abs(ra - 1.0) > tol) {
+      const double g_ratio = accel / (ka * gravity / units::kStandardGravity);
+      throw_input_error(
+          d.source, 0,
+          fmt::format("the accelerometers' mean norm at the dwells, {:.6g}, is {:.4g} x gravity "
+                      "({:.6g} m/s^2) for K_a = {:.6g}: expected 1 +- {}{}",
+                      accel, ra, gravity, ka, tol,
+                      std::abs(g_ratio - 1.0) <= tol
+                          ? " (the outputs look like g: give --accel-unit g)"
+                          : " (outputs in m/s^2 expected, or g with --accel-unit g)"));
+    }
+  }
+}
+
+}  // namespace
+
+void ImuCalibrationOptions::validate() const {
+  if (sources.empty()) throw_option_error("sources", "no source: norm | vertical | rotation");
+  if (site) require_in_range("site.lat_deg", site->lat_deg(), -90.0, 90.0);
+  if (site) require_in_range("site.h_m", site->h_m, -1e4, 1e5);
+  if (preset) {
+    preset->gyro.validate("preset");
+    if (preset->accel) preset->accel->validate("preset");
+  }
+  solve.validate();
+  dwells.validate();
+  input.validate();
+  require_in_range("units_tolerance", units_tolerance, 1e-3, 0.9);
+}
+
+ImuCoefficients default_imu_preset(const ImuDwellData& d) {
+  ImuCoefficients c;
+  double k = 1.0;
+  if (d.gyro_unit == GyroUnit::counts) {
+    double norm = 0.0;
+    for (const ImuDwell& w : d.dwells) norm += w.gyro.norm();
+    k = norm / d.size() / wgs84::kEarthRateDph;
+  }
+  c.gyro = Coefficients::ideal(k);
+  if (d.has_accel) c.accel = AccelCoefficients::ideal();
+  return c;
+}
+
+double display_value(int i, double v, double reference) {
+  if (i < kNumCoefficients) {
+    if (i <= Kgz) return 1e6 * v / reference;
+    if (i <= wzo) return v;
+    return v / units::kArcsec;
+  }
+  const int a = i - kNumCoefficients;
+  if (a <= Kaz) return 1e6 * v / reference;
+  if (a <= azo) return v / units::kMicroG;
+  if (a <= Eazy) return v / units::kArcsec;
+  return v * units::kStandardGravity * units::kStandardGravity / units::kMicroG;
+}
+
+std::string_view display_unit(int i) {
+  if (i < kNumCoefficients) return i <= Kgz ? "ppm" : i <= wzo ? "deg/h" : "arcsec";
+  const int a = i - kNumCoefficients;
+  return a <= Kaz ? "ppm" : a <= azo ? "ug" : a <= Eazy ? "arcsec" : "ug/g^2";
+}
+
+ImuCalibrationReport calibrate_imu(const ImuDwellData& data, const ImuCalibrationOptions& o,
+                                   const CalibrationProgress& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  auto report = [&](double f) {
+    if (progress) progress(f);
+  };
+  o.validate();
+  data.check_consistent();
+  ImuCalibrationReport r;
+  r.source = data.source;
+  r.unit = data.gyro_unit;
+  r.has_accel = data.has_accel;
+  r.sources = o.sources;
+  r.dwells_count = data.size();
+  r.transitions_count = static_cast<int>(data.transitions.size());
+  if (data.size() < o.dwells.min_dwells) {
+    throw_input_error(
+        data.source, 0,
+        fmt::format("{} dwells; at least {} are needed", data.size(), o.dwells.min_dwells));
+  }
+  if (!data.has_accel && o.sources.needs_accel()) {
+    throw_input_error(
+        data.source, 0,
+        fmt::format("no accelerometer data (the columns ax,ay,az): the sources {} need the "
+                    "accelerometers' verticals; without them only the gyro's Earth-rate norm can "
+                    "be used — give --sources norm for a gyro-only calibration (9 combinations)",
+                    o.sources.name()));
+  }
+  if (o.sources.rotation && data.transitions.empty()) {
+    throw_input_error(data.source, 0,
+                      "the rotation source needs the samples of the transitions between the "
+                      "dwells, and these data have none");
+  }
+  if (!o.site && !data.site) {
+    throw_option_error("site", "the latitude of the site is needed (--lat): the log states none");
+  }
+  r.site = o.site.value_or(*data.site);
+  r.gravity_mps2 = normal_gravity(r.site);
+  r.preset_given = o.preset.has_value();
+  r.preset = o.preset.value_or(default_imu_preset(data));
+  if (data.has_accel && !r.preset.accel) r.preset.accel = AccelCoefficients::ideal();
+  if (!data.has_accel) r.preset.accel.reset();
+  if (!r.preset_given) {
+    r.notes.push_back(
+        fmt::format("no preset: started from ideal triads (gyro K = {:.6g} per "
+                    "deg/h, no bias, no misalignment{})",
+                    r.preset.gyro[Kgx], data.has_accel ? "; accelerometer K = 1" : ""));
+  }
+  check_units(data, r.preset, r.gravity_mps2, o.units_tolerance);
+  const AccelCoefficients accel0 = r.preset.accel.value_or(AccelCoefficients::ideal());
+  const ImuParameters z0 = imu_parameters(r.preset.gyro, accel0);
+  const ImuProblem problem(data, r.site, z0);
+  const ImuParameters half = o.solve.prior.half_widths(r.preset.gyro, accel0);
+  report(0.05);
+
+  // What the sources determine; the fit.
+  r.observability = analyse_sources(problem, o.sources, z0, half, o.solve);
+  explain_held(r.observability, data.has_accel, r.notes);
+  report(0.1);
+  r.solution = solve_imu(problem, o.sources, z0, r.observability.estimated, o.solve, [&](int it) {
+    report(0.1 + 0.6 * std::min(1.0, (it + 1.0) / o.solve.lm.max_iterations));
+  });
+  r.std = r.solution.std;
+  r.estimate.gyro = r.solution.gyro;
+  if (data.has_accel) r.estimate.accel = r.solution.accel;
+  report(0.7);
+
+  // The information ladder at the estimate.
+  if (o.ladder) {
+    std::vector<SourceSet> sets{SourceSet::only_norm()};
+    if (data.has_accel) sets.push_back(SourceSet::norm_vertical());
+    if (data.has_accel && !data.transitions.empty()) sets.push_back(SourceSet::all());
+    for (const SourceSet& s : sets) {
+      try {
+        r.ladder.push_back(analyse_sources(problem, s, r.solution.z, half, o.solve));
+      } catch (const InputError& e) {
+        r.warnings.push_back(fmt::format("no bound for {}: {}", s.name(), e.what()));
+      }
+    }
+  }
+  report(0.9);
+
+  // Diagnostics: every dwell and transition against its own noise, at the estimate.
+  const SourceSet diag = data.has_accel ? SourceSet::all() : SourceSet::only_norm();
+  Eigen::VectorXd res;
+  problem.evaluate(diag, r.solution.z, res);
+  const Eigen::MatrixXd cov =
+      problem.residual_covariance(diag, r.solution.z, o.solve.lm.noise, o.solve.accel_noise);
+  const int m = data.size();
+  const int rows_accel = data.has_accel ? m : 0;
+  for (int k = 0; k < m; ++k) {
+    const ImuDwell& w = data.dwells[static_cast<std::size_t>(k)];
+    DwellDiagnostics d;
+    d.label = w.label;
+    d.start_s = w.start_s;
+    d.dwell_s = w.dwell_s;
+    d.norm_dph = res[rows_accel + k];
+    if (data.has_accel) {
+      d.up = compensate_accel(r.solution.accel, w.accel).normalized();
+      d.accel_norm_ug = res[k] / units::kMicroG;
+      d.accel_norm_sigma = std::sqrt(cov(k, k)) / units::kMicroG;
+      d.vertical_dph = res[rows_accel + m + k];
+      if (std::abs(d.accel_norm_ug) > kOutlierSigma * d.accel_norm_sigma) {
+        r.warnings.push_back(fmt::format(
+            "dwell {} (t = {:.1f} s): the accelerometers' norm misses gravity by {:.3g} ug, "
+            "{:.1f} sigma: did the unit move or settle during the dwell?",
+            d.label, d.start_s, d.accel_norm_ug, std::abs(d.accel_norm_ug) / d.accel_norm_sigma));
+      }
+    }
+    r.dwells.push_back(d);
+  }
+  for (int k = 0; k < r.transitions_count && data.has_accel; ++k) {
+    const ImuTransition& t = data.transitions[static_cast<std::size_t>(k)];
+    TransitionDiagnostics d;
+    d.from = data.dwells[static_cast<std::size_t>(t.from)].label;
+    d.to = data.dwells[static_cast<std::size_t>(t.from + 1)].label;
+    d.start_s = t.start_s;
+    d.duration_s = t.duration_s();
+    const Eigen::AngleAxisd aa(problem.measured_turn(k, r.solution.z));
+    d.angle_deg = aa.angle() / units::kDeg;
+    d.axis = aa.axis();
+    const int row = 3 * m + 2 * k;
+    const Eigen::Vector2d e = res.segment<2>(row);
+    const Eigen::Matrix2d c = cov.block<2, 2>(row, row);
+    d.tilt_arcsec = e.norm() / units::kArcsec;
+    d.sigma_arcsec = std::sqrt(c.trace()) / units::kArcsec;
+    const double d2 = e.dot(c.ldlt().solve(e));
+    if (d2 > kOutlierSigma * kOutlierSigma) {
+      r.warnings.push_back(fmt::format(
+          "transition {} -> {} (t = {:.1f} s): the carried vertical misses the measured one by "
+          "{:.3g} arcsec, {:.1f} sigma: motion lost (a gap, a shock, a spike) or a dwell that "
+          "was not static",
+          d.from, d.to, d.start_s, d.tilt_arcsec, std::sqrt(d2)));
+    }
+    r.transitions.push_back(d);
+  }
+
+  // The answer's checks.
+  r.termination = Termination::converged;
+  const double red = r.solution.reduced_chi2;
+  if (red < kReducedChi2Low || red > kReducedChi2High) {
+    r.termination = Termination::poor_fit;
+    r.warnings.push_back(fmt::format(
+        "the noise model does not describe the scatter of the data: reduced chi2 = {:.3g} "
+        "(expected ~1); the standard deviations and the bounds are off by about x{:.2g} (give "
+        "the sensors' noise: --noise N.json from `fogcal allan`, or the datasheet flags)",
+        red, std::sqrt(red)));
+  }
+  if (!r.solution.converged) {
+    r.termination = Termination::not_converged;
+    r.warnings.push_back("least squares did not converge (" + r.solution.termination + ")");
+  }
+  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  report(1.0);
+  return r;
+}
+
+ImuCalibrationReport calibrate_imu_file(const std::filesystem::path& path,
+                                        const ImuCalibrationOptions& o,
+                                        const CalibrationProgress& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  o.validate();
+  if (progress) progress(0.0);
+  const ImuSamples log = load_imu_samples(path, o.input);
+  if (progress) progress(0.4);
+  const ImuDwellData data = extract_imu_dwells(log, o.dwells);
+  ImuCalibrationReport r = calibrate_imu(data, o, [&](double f) {
+    if (progress) progress(0.45 + 0.55 * f);
+  });
+  r.format = log.format;
+  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+nlohmann::ordered_json ImuCalibrationReport::to_json() const {
+  nlohmann::ordered_json j;
+  j["input"] = source;
+  j["format"] = format;
+  j["gyro_unit"] = std::string(to_string(unit));
+  j["sources"] = nlohmann::ordered_json::array();
+  if (sources.norm) j["sources"].push_back("norm");
+  if (sources.vertical) j["sources"].push_back("vertical");
+  if (sources.rotation) j["sources"].push_back("rotation");
+  j["termination"] = std::string(enum_name(kTerminationNames, termination));
+  j["warnings"] = warnings;
+  j["notes"] = notes;
+  j["gyro"] = estimate.gyro;
+  j["accel"] =
+      estimate.accel ? nlohmann::ordered_json(*estimate.accel) : nlohmann::ordered_json(nullptr);
+  j["std"] = spread_json(std, has_accel);
+  auto analysis_json = [&](const SourceSetAnalysis& a) {
+    nlohmann::ordered_json o;
+    o["rank"] = a.rank;
+    o["gyro_rank"] = a.gyro_rank;
+    o["accel_rank"] =
+        has_accel ? nlohmann::ordered_json(a.accel_rank) : nlohmann::ordered_json(nullptr);
+    o["residuals"] = a.residuals;
+    o["held"] = a.held();
+    std::vector<double> sv(a.singular_values.data(),
+                           a.singular_values.data() + a.singular_values.size());
+    o["singular_values"] = sv;
+    return o;
+  };
+  nlohmann::ordered_json obs = analysis_json(observability);
+  obs["sources"] = sources.name();
+  obs["parameters"] = nlohmann::ordered_json::array();
+  for (int i = 0; i < kNumImuParameters; ++i)
+    obs["parameters"].push_back(std::string(imu_parameter_name(i)));
+  obs["threshold"] =
+      "a parameter is estimated when a change of one prior half-width moves the "
+      "whitened residuals by >= determination_threshold standard deviations; the "
+      "rank counts the singular values of that scaled Jacobian above it";
+  nlohmann::ordered_json by_set = nlohmann::ordered_json::object();
+  nlohmann::ordered_json crlb = nlohmann::ordered_json::object();
+  for (const SourceSetAnalysis& a : ladder) {
+    by_set[a.sources.name()] = analysis_json(a);
+    crlb[a.sources.name()] = spread_json(a.bound, has_accel);
+  }
+  obs["by_sources"] = by_set;
+  j["observable"] = obs;
+  crlb["note"] =
+      "Cramér-Rao bound (1 sigma) of each source set on these data at the estimate; "
+      "null: not determined by that set (individual Egij under the norm: only the "
+      "sums)";
+  j["crlb"] = crlb;
+  nlohmann::ordered_json units_j;
+  for (int i = 0; i < kNumCoefficients; ++i)
+    units_j["gyro"][std::string(kCoefficientNames[static_cast<std::size_t>(i)])] =
+        i <= Kgz ? fmt::format("{}/(deg/h)", to_string(unit)) : std::string(coefficient_unit(i));
+  for (int i = 0; i < kNumAccelCoefficients; ++i)
+    units_j["accel"][std::string(kAccelCoefficientNames[static_cast<std::size_t>(i)])] =
+        std::string(accel_coefficient_unit(i));
+  j["coefficient_units"] = units_j;
+  j["site"] = {{"lat_deg", site.lat_deg()}, {"h_m", site.h_m}, {"gravity_mps2", gravity_mps2}};
+  j["preset"] = fogcal::to_json(preset);
+  j["preset_given"] = preset_given;
+  j["lm"] = {{"iterations", solution.iterations},     {"evaluations", solution.evaluations},
+             {"initial_cost", solution.initial_cost}, {"final_cost", solution.final_cost},
+             {"reduced_chi2", solution.reduced_chi2}, {"converged", solution.converged},
+             {"termination", solution.termination}};
+  nlohmann::ordered_json dj = nlohmann::ordered_json::array();
+  for (const DwellDiagnostics& d : dwells) {
+    nlohmann::ordered_json o = {{"label", d.label},
+                                {"start_s", d.start_s},
+                                {"dwell_s", d.dwell_s},
+                                {"norm_residual_dph", d.norm_dph}};
+    if (has_accel) {
+      o["up"] = {d.up[0], d.up[1], d.up[2]};
+      o["accel_norm_residual_ug"] = d.accel_norm_ug;
+      o["accel_norm_sigma_ug"] = d.accel_norm_sigma;
+      o["vertical_residual_dph"] = d.vertical_dph;
+    }
+    dj.push_back(o);
+  }
+  j["dwells"] = dj;
+  nlohmann::ordered_json tj = nlohmann::ordered_json::array();
+  for (const TransitionDiagnostics& t : transitions) {
+    tj.push_back({{"from", t.from},
+                  {"to", t.to},
+                  {"start_s", t.start_s},
+                  {"duration_s", t.duration_s},
+                  {"angle_deg", t.angle_deg},
+                  {"axis", {t.axis[0], t.axis[1], t.axis[2]}},
+                  {"tilt_arcsec", t.tilt_arcsec},
+                  {"sigma_arcsec", t.sigma_arcsec}});
+  }
+  j["transitions"] = tj;
+  j["wall_s"] = wall_s;
+  return j;
+}
+
+std::string ImuCalibrationReport::ladder_table() const {
+  if (ladder.empty()) return {};
+  std::string s = "| coefficient | unit |";
+  for (const auto& a : ladder) s += fmt::format(" {} |", a.sources.name());
+  s += "\n|---|---|";
+  for (std::size_t i = 0; i < ladder.size(); ++i) s += "---|";
+  s += "\n";
+  const int n = has_accel ? kNumImuParameters : kNumCoefficients;
+  for (int i = 0; i < n; ++i) {
+    const double ref = coefficient_at(estimate, i);
+    s += fmt::format("| {} | {} |", coefficient_name(i), display_unit(i));
+    for (const auto& a : ladder) s += cell(display_value(i, spread_at(a.bound, i), ref));
+    s += "\n";
+    if (i == Egzy) {
+      for (std::size_t p = 0; p < 3; ++p) {
+        s += fmt::format("| {} | arcsec |", kSumNames[p]);
+        for (const auto& a : ladder) s += cell(a.bound.gyro_sums[p] / units::kArcsec);
+        s += "\n";
+      }
+    }
+  }
+  return s;
+}
+
+std::string ImuCalibrationReport::brief_report() const {
+  std::string s = fmt::format(
+      "fogcal calibrate {} — sources {} ({} dwells, {} transitions, {:.4f} deg N, gravity "
+      "{:.6f} m/s^2)\n\n",
+      source, sources.name(), dwells_count, transitions_count, site.lat_deg(), gravity_mps2);
+  s +=
+      "| coef | unit | preset | estimate | change | std | bound |\n|---|---|---|---|---|---|---|\n";
+  const int n = has_accel ? kNumImuParameters : kNumCoefficients;
+  const SourceSetAnalysis* used = nullptr;
+  for (const auto& a : ladder) {
+    if (a.sources == sources) used = &a;
+  }
+  for (int i = 0; i < n; ++i) {
+    const double p = coefficient_at(preset, i), e = coefficient_at(estimate, i);
+    const double change = (i <= Kgz || (i >= kNumCoefficients && i - kNumCoefficients <= Kaz))
+                              ? 1e6 * (e / p - 1.0)
+                              : display_value(i, e - p, p);
+    const double sd =
+        i < kNumCoefficients ? std.gyro_gauge[static_cast<std::size_t>(i)] : spread_at(std, i);
+    const double bound = used ? spread_at(used->bound, i) : kNaN;
+    s += fmt::format("| {} | {} | {:.10g} | {:.10g} | {:+.4g} |{}{}\n", coefficient_name(i),
+                     display_unit(i), p, e, change, cell(display_value(i, sd, e)),
+                     cell(display_value(i, bound, e)));
+  }
+  s += "\n(change, std and bound in the unit column; std from (J^T C^-1 J)^-1 at the solution, "
+       "bound: Cramér-Rao of the sources used; — : held or not determined)\n";
+  if (!ladder.empty()) {
+    s += "\nInformation ladder — Cramér-Rao bound (1 sigma) per source set on these data:\n\n";
+    s += ladder_table();
+  }
+  s += fmt::format(
+      "\nobservability ({}): rank {} of 24 (gyro {} of 12{}); {}\n", sources.name(),
+      observability.rank, observability.gyro_rank,
+      has_accel ? fmt::format(", accelerometer {} of 12", observability.accel_rank) : std::string(),
+      observability.held().empty() ? std::string("every coefficient estimated")
+                                   : "held: " + names_of(observability.held()));
+  s += fmt::format("{}; {:.3f} s\n", solution.summary(), wall_s);
+  s += fmt::format("termination: {}\n", enum_name(kTerminationNames, termination));
+  for (const auto& note : notes) s += "note: " + note + "\n";
+  for (const auto& w : warnings) s += "warning: " + w + "\n";
+  return s;
+}
+
+}  // namespace fogcal::calib

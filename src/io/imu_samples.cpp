@@ -1,0 +1,169 @@
+#include "fogcal/io/imu_samples.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "fogcal/core/error.hpp"
+#include "fogcal/io/imu_reader.hpp"
+#include "fogcal/io/samples_csv.hpp"
+#include "fogcal/io/static_data.hpp"
+
+namespace fogcal {
+
+namespace {
+
+constexpr double kStepTolerance = 0.25;
+
+ImuFormat imu_format_of(LogFormat f) {
+  switch (f) {
+    case LogFormat::imu_csv:
+      return ImuFormat::imu_csv;
+    case LogFormat::psins:
+      return ImuFormat::psins;
+    case LogFormat::psins_bin32:
+      return ImuFormat::psins_bin32;
+    case LogFormat::psins_bin64:
+      return ImuFormat::psins_bin64;
+    case LogFormat::increments:
+      return ImuFormat::increments;
+    case LogFormat::automatic:
+    case LogFormat::samples_csv:
+      break;
+  }
+  return ImuFormat::automatic;
+}
+
+LogFormat log_format_of(ImuFormat f) {
+  for (const auto& e : kImuFormatNames) {
+    if (e.value == f) {
+      for (const auto& l : kLogFormatNames) {
+        if (l.name == e.name) return l.value;
+      }
+    }
+  }
+  return LogFormat::automatic;
+}
+
+// The conversions of io/imu_log.hpp are one factor per unit: evaluate it once.
+double gyro_factor(const ImuHeader& h, double dt) {
+  return gyro_model_rate(h, Eigen::Vector3d::Ones(), dt)[0];
+}
+double accel_factor(const ImuHeader& h, double dt) {
+  return accel_increment_mps(h, Eigen::Vector3d::Ones(), dt)[0] / dt;
+}
+
+void check_finite(const ImuSamples& s) {
+  if (s.gyro.allFinite() && (!s.has_accel() || s.accel.allFinite())) return;
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    const auto r = static_cast<Eigen::Index>(k);
+    const bool ok = s.gyro.row(r).allFinite() && (!s.has_accel() || s.accel.row(r).allFinite());
+    if (!ok) {
+      throw_input_error(
+          s.source, 0,
+          fmt::format("sample {} (t = {:.10g} s) is not finite after conversion", k + 1, s.t_s[k]));
+    }
+  }
+}
+
+}  // namespace
+
+void ImuSamplesOptions::validate() const {
+  if (gyro_unit == GyroUnit::rad) {
+    throw_option_error("gyro_unit",
+                       "a samples CSV holds rates (counts | deg/h | deg/s | rad/s); angle "
+                       "increments: give increments with the rate's unit");
+  }
+  if (accel_unit == AccelUnit::mps) {
+    throw_option_error("accel_unit", "a samples CSV holds specific force: m/s^2 | g");
+  }
+}
+
+double nominal_interval(const std::vector<double>& t, std::string_view source) {
+  if (t.size() < 2) throw_input_error(source, 0, "fewer than 2 samples");
+  std::vector<double> steps(t.size() - 1);
+  for (std::size_t k = 1; k < t.size(); ++k) steps[k - 1] = t[k] - t[k - 1];
+  std::vector<double> sorted = steps;
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2),
+                   sorted.end());
+  const double median = sorted[sorted.size() / 2];
+  if (!(median > 0.0)) throw_input_error(source, 0, "the time stamps do not increase");
+  // Sum of the regular steps: they telescope within each run, so rounding does not accumulate.
+  double sum = 0.0;
+  std::size_t n = 0;
+  for (const double s : steps) {
+    if (std::abs(s - median) <= kStepTolerance * median) {
+      sum += s;
+      ++n;
+    }
+  }
+  return sum / static_cast<double>(n);
+}
+
+ImuSamples imu_samples_from_log(SampleLog log, const ImuSamplesOptions& o) {
+  o.validate();
+  ImuSamples s;
+  s.source = log.source;
+  s.format = std::string(enum_name(kLogFormatNames, LogFormat::samples_csv));
+  s.dt_s = nominal_interval(log.t_s, log.source);
+  s.t_s = std::move(log.t_s);
+  s.labels = std::move(log.position);
+  ImuHeader h;
+  h.source = log.source;
+  h.kind = ImuKind::rate;
+  h.gyro_unit = o.gyro_unit;
+  h.accel_unit = o.accel_unit;
+  h.dt_s = s.dt_s;
+  s.gyro_unit = o.gyro_unit == GyroUnit::counts ? GyroUnit::counts : GyroUnit::dph;
+  const double per_sample = o.increments ? 1.0 / s.dt_s : 1.0;
+  s.gyro = std::move(log.N);
+  s.gyro *= per_sample * gyro_factor(h, s.dt_s);
+  if (log.accel) {
+    s.accel = std::move(*log.accel);
+    s.accel *= accel_factor(h, s.dt_s);
+  }
+  check_finite(s);
+  return s;
+}
+
+ImuSamples imu_samples_from_log(const RawImuLog& log) {
+  log.validate();
+  ImuSamples s;
+  s.source = log.source;
+  s.t_s = log.t_s;
+  s.dt_s = nominal_interval(log.t_s, log.source);
+  s.site = log.pos0;
+  s.gyro_unit = log.gyro_unit == GyroUnit::counts ? GyroUnit::counts : GyroUnit::dph;
+  s.gyro = log.gyro.transpose() * gyro_factor(log, s.dt_s);
+  if (log.has_accel) s.accel = log.accel.transpose() * accel_factor(log, s.dt_s);
+  check_finite(s);
+  return s;
+}
+
+ImuSamples load_imu_samples(const std::filesystem::path& path, const ImuSamplesOptions& o) {
+  o.validate();
+  LogFormat format = o.format;
+  if (format == LogFormat::automatic) {
+    switch (detect_static_data_kind(path)) {
+      case StaticDataKind::positions_csv:
+        throw_input_error(path.string(), 1,
+                          "a positions CSV holds position means, not samples: calibration "
+                          "integrates the rotations between dwells and needs the raw log (a "
+                          "samples CSV t,Ngx,Ngy,Ngz,ax,ay,az or an IMU log); `fogcal "
+                          "recalibrate` takes position means");
+      case StaticDataKind::samples_csv:
+        format = LogFormat::samples_csv;
+        break;
+      case StaticDataKind::imu_log:
+        format = log_format_of(detect_imu_format(path));
+        break;
+    }
+  }
+  if (format == LogFormat::samples_csv) return imu_samples_from_log(read_samples_csv(path), o);
+  ImuSamples s = imu_samples_from_log(read_imu_log(path, imu_format_of(format)));
+  s.format = std::string(enum_name(kLogFormatNames, format));
+  return s;
+}
+
+}  // namespace fogcal
