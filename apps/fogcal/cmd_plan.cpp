@@ -14,6 +14,7 @@
 #include "fogcal/core/output_file.hpp"
 #include "fogcal/report/plan_report.hpp"
 #include "fogcal/sim/attitudes.hpp"
+#include "imu_flags.hpp"
 
 namespace fogcal::cli {
 
@@ -28,6 +29,8 @@ struct PlanArgs {
   bool strict = false, force = false;
   std::uint64_t seed = 1;
   NoiseFlags noise;
+  AccelNoiseFlags accel_noise;
+  std::vector<std::string> sources{"norm"};
   calib::PlanOptions o;
 };
 
@@ -56,6 +59,8 @@ void run(PlanArgs& a, const CLI::App& sub) {
   a.o.site = Geodetic::from_degrees(a.lat_deg, 0.0);
   if (!a.preset.empty()) a.o.preset = read_coefficients(a.preset);
   a.o.noise = a.noise.options(sub);
+  a.o.sources = calib::SourceSet::parse(a.sources, "--sources");
+  if (a.o.sources.needs_accel()) a.o.accel_noise = a.accel_noise.options(sub, a.noise.file);
   for (const std::string& spec : a.positions) {
     a.o.sets.push_back({spec, attitudes_from_spec(spec, a.seed)});
   }
@@ -97,6 +102,14 @@ void register_plan(CLI::App& app) {
          "Dwell times to evaluate, s, comma-separated (default 30 s .. 30000 s (8.3 h), 3 per "
          "decade)")
       ->delimiter(',');
+  sub->add_option("--sources", a->sources,
+                  "Information planned for: norm (gyro only, the default) or with vertical and/or "
+                  "rotation a hand-rotated schedule with accelerometers (the table then shows "
+                  "the bound of each rung norm, norm+vertical, all)")
+      ->delimiter(',')
+      ->check(CLI::IsMember(enum_names(calib::kSourceNames)))
+      ->capture_default_str();
+  a->accel_noise.add(*sub, "with --sources vertical/rotation");
   sub->add_option("--transition", a->o.transition_s, "Time between dwells, s")
       ->capture_default_str();
   sub->add_option("--lat", a->lat_deg, "Latitude of the site, deg")->capture_default_str();

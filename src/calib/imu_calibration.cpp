@@ -272,12 +272,17 @@ ImuCalibrationReport calibrate_imu(const ImuDwellData& data, const ImuCalibratio
     std::vector<SourceSet> sets{SourceSet::only_norm()};
     if (data.has_accel) sets.push_back(SourceSet::norm_vertical());
     if (data.has_accel && !data.transitions.empty()) sets.push_back(SourceSet::all());
-    for (const SourceSet& s : sets) {
-      try {
-        r.ladder.push_back(analyse_sources(problem, s, r.solution.z, half, o.solve));
-      } catch (const InputError& e) {
-        r.warnings.push_back(fmt::format("no bound for {}: {}", s.name(), e.what()));
+    // One parameter set for every rung: what the richest source set determines on these data.
+    try {
+      r.ladder_parameters =
+          analyse_sources(problem, sets.back(), r.solution.z, half, o.solve).estimated;
+      for (const SourceSet& s : sets) {
+        r.ladder.push_back(
+            ladder_rung(problem, s, r.solution.z, half, r.ladder_parameters, o.solve));
       }
+    } catch (const InputError& e) {
+      r.ladder.clear();
+      r.warnings.push_back(fmt::format("no information ladder: {}", e.what()));
     }
   }
   report(0.9);
@@ -420,9 +425,16 @@ nlohmann::ordered_json ImuCalibrationReport::to_json() const {
   }
   obs["by_sources"] = by_set;
   j["observable"] = obs;
+  crlb["parameters"] = nlohmann::ordered_json::array();
+  for (int i = 0; i < kNumImuParameters; ++i) {
+    if (ladder_parameters[static_cast<std::size_t>(i)])
+      crlb["parameters"].push_back(std::string(imu_parameter_name(i)));
+  }
+  crlb["footnote"] = ladder_footnote();
   crlb["note"] =
-      "Cramér-Rao bound (1 sigma) of each source set on these data at the estimate; "
-      "null: not determined by that set (individual Egij under the norm: only the "
+      "Cramér-Rao bound (1 sigma) of each source set on these data at the estimate, "
+      "for the same parameter set (crlb.parameters) in every set; null: not determined by that set "
+      "(individual Egij under the norm: only the "
       "sums)";
   j["crlb"] = crlb;
   nlohmann::ordered_json units_j;
@@ -495,6 +507,46 @@ std::string ImuCalibrationReport::ladder_table() const {
   return s;
 }
 
+std::string ImuCalibrationReport::ladder_footnote() const {
+  if (ladder.empty()) return {};
+  std::vector<std::string> fixed, outside;
+  for (int i = 0; i < kNumImuParameters; ++i) {
+    if (i >= kAccelOffset && !has_accel) continue;
+    (ladder_parameters[static_cast<std::size_t>(i)] ? fixed : outside)
+        .emplace_back(imu_parameter_name(i));
+  }
+  std::string s = fmt::format(
+      "Every rung estimates the same {} parameters — those {} determines on these data{} — so "
+      "the rungs differ in information, not in model. — : not determined by that source set "
+      "(its bound is beyond the prior, or only a combination with another parameter is seen).\n",
+      fixed.size(), ladder.back().sources.name(),
+      outside.empty() ? std::string()
+                      : fmt::format(" (held at the preset: {})", names_of(outside)));
+  for (const SourceSetAnalysis& a : ladder) {
+    std::vector<std::string> undetermined;
+    for (int i = 0; i < kNumImuParameters; ++i) {
+      const auto u = static_cast<std::size_t>(i);
+      if (ladder_parameters[u] && !a.estimated[u]) undetermined.emplace_back(imu_parameter_name(i));
+    }
+    s += fmt::format(
+        "- {}: determines {} of {}{}\n", a.sources.name(), fixed.size() - undetermined.size(),
+        fixed.size(),
+        undetermined.empty() ? std::string() : fmt::format("; not: {}", names_of(undetermined)));
+  }
+  if (has_accel) {
+    s += "The gravity norm gives each accelerometer axis its scale factor and its offset; the "
+         "misalignments Eayx Eazx Eazy only when gravity takes directions off the body axes (at "
+         "the cube's 24 attitudes |f| moves by them to second order only), and K2 only when an "
+         "axis sees more than one size of |f_i| (at +-g, K2 g^2 is one more bias, so with K2 in "
+         "the set the norm sees a_0 + K2 g^2, not a_0). The gyro's Earth-rate norm gives Kg, w0 "
+         "and the sums Egij+Egji; the vertical references the gyro triad to the accelerometer "
+         "frame (all 12) and fixes the accelerometer misalignments; the rotations add the scale "
+         "factors' and misalignments' information of the 90 degree turns and separate K2 from "
+         "the biases (a bias tilts the measured vertical when its axis is horizontal).\n";
+  }
+  return s;
+}
+
 std::string ImuCalibrationReport::brief_report() const {
   std::string s = fmt::format(
       "fogcal calibrate {} — sources {} ({} dwells, {} transitions, {:.4f} deg N, gravity "
@@ -524,6 +576,8 @@ std::string ImuCalibrationReport::brief_report() const {
   if (!ladder.empty()) {
     s += "\nInformation ladder — Cramér-Rao bound (1 sigma) per source set on these data:\n\n";
     s += ladder_table();
+    s += '\n';
+    s += ladder_footnote();
   }
   s += fmt::format(
       "\nobservability ({}): rank {} of 24 (gyro {} of 12{}); {}\n", sources.name(),

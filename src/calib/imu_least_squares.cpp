@@ -11,6 +11,7 @@
 #include "fogcal/calib/information.hpp"
 #include "fogcal/core/error.hpp"
 #include "fogcal/geo/units.hpp"
+#include "optim/detail/ceres_options.hpp"
 
 namespace fogcal::calib {
 
@@ -31,6 +32,15 @@ int rank_at(const Eigen::MatrixXd& j, double threshold) {
   if (j.cols() == 0) return 0;
   const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(j).singularValues();
   return static_cast<int>((sv.array() >= threshold).count());
+}
+
+// The ranks of the prior-scaled whitened Jacobian (all 24 columns, the gyro's, the
+// accelerometer's).
+void set_ranks(const Eigen::MatrixXd& js, double thr, SourceSetAnalysis& a) {
+  a.singular_values = Eigen::JacobiSVD<Eigen::MatrixXd>(js).singularValues();
+  a.rank = static_cast<int>((a.singular_values.array() >= thr).count());
+  a.gyro_rank = rank_at(js.leftCols(kNumCoefficients), thr);
+  a.accel_rank = rank_at(js.rightCols(kNumAccelCoefficients), thr);
 }
 
 // All residuals in one block, whitened by L (forward substitution).
@@ -179,6 +189,12 @@ CoefficientSpread coefficient_spread(
     }
   }
   if (out != nullptr) *out = cz;
+  return spread_from_covariance(cz, est);
+}
+
+CoefficientSpread spread_from_covariance(
+    const Eigen::Matrix<double, kNumImuParameters, kNumImuParameters>& cz,
+    const ImuParameterFlags& est) {
   const auto P = canonical_from_parameters();
   const Eigen::VectorXd var = (P * cz * P.transpose()).diagonal();
   CoefficientSpread s;
@@ -207,25 +223,34 @@ CoefficientSpread coefficient_spread(
   return s;
 }
 
-SourceSetAnalysis analyse_sources(const ImuProblem& p, const SourceSet& s, const ImuParameters& z,
-                                  const ImuParameters& h, const ImuSolveOptions& o) {
+namespace {
+
+// The whitened Jacobian of `s` at z (weights at z); names the analysis' source set.
+Eigen::MatrixXd start_analysis(const ImuProblem& p, const SourceSet& s, const ImuParameters& z,
+                               const ImuSolveOptions& o, SourceSetAnalysis& a) {
   o.validate();
-  SourceSetAnalysis a;
   a.sources = s;
   a.residuals = p.residual_count(s);
   const Eigen::MatrixXd L = imu_weight_factor(p, s, z, o);
   Eigen::VectorXd r;
   Eigen::MatrixXd j;
   p.evaluate(s, z, r, &j);
-  const Eigen::MatrixXd jw = L.triangularView<Eigen::Lower>().solve(j);
-  const Eigen::MatrixXd js = jw * h.asDiagonal();
-  // Greedy selection in order, Gram-Schmidt (twice) against the kept columns.
+  return L.triangularView<Eigen::Lower>().solve(j);
+}
+
+}  // namespace
+
+namespace {
+
+// Greedy selection in order among the allowed parameters, Gram-Schmidt (twice) against the
+// kept columns of the prior-scaled whitened Jacobian js.
+void select_determined(const Eigen::MatrixXd& js, const ImuParameterFlags& allowed, double thr,
+                       SourceSetAnalysis& a) {
   Eigen::MatrixXd q(js.rows(), 0);
-  const double thr = o.determination_threshold;
   for (int c : kSelectionOrder) {
     const auto cu = static_cast<std::size_t>(c);
-    if (c >= kAccelOffset && !p.data().has_accel) continue;
-    if (is_quadratic(c) && !o.estimate_quadratic) continue;
+    a.estimated[cu] = false;
+    if (!allowed[cu]) continue;
     Eigen::VectorXd v = js.col(c);
     for (int pass = 0; pass < 2 && q.cols() > 0; ++pass) v -= q * (q.transpose() * v);
     a.information[cu] = v.norm();
@@ -235,10 +260,67 @@ SourceSetAnalysis analyse_sources(const ImuProblem& p, const SourceSet& s, const
       q.col(q.cols() - 1) = v / v.norm();
     }
   }
-  a.singular_values = Eigen::JacobiSVD<Eigen::MatrixXd>(js).singularValues();
-  a.rank = static_cast<int>((a.singular_values.array() >= thr).count());
-  a.gyro_rank = rank_at(js.leftCols(kNumCoefficients), thr);
-  a.accel_rank = rank_at(js.rightCols(kNumAccelCoefficients), thr);
+}
+
+// The variances of z under a selection (0 where held).
+Eigen::VectorXd z_variances(const Eigen::MatrixXd& jw, const ImuParameterFlags& est,
+                            std::string_view what) {
+  Eigen::Matrix<double, kNumImuParameters, kNumImuParameters> cz;
+  coefficient_spread(jw, est, what, &cz);
+  return cz.diagonal();
+}
+
+}  // namespace
+
+SourceSetAnalysis analyse_sources(const ImuProblem& p, const SourceSet& s, const ImuParameters& z,
+                                  const ImuParameters& h, const ImuSolveOptions& o) {
+  SourceSetAnalysis a;
+  const Eigen::MatrixXd jw = start_analysis(p, s, z, o, a);
+  const Eigen::MatrixXd js = jw * h.asDiagonal();
+  ImuParameterFlags allowed{};
+  for (int c = 0; c < kNumImuParameters; ++c) {
+    allowed[static_cast<std::size_t>(c)] =
+        (c < kAccelOffset || p.data().has_accel) && (!is_quadratic(c) || o.estimate_quadratic);
+  }
+  const double thr = o.determination_threshold;
+  select_determined(js, allowed, thr, a);
+  set_ranks(js, thr, a);
+  a.bound = coefficient_spread(jw, a.estimated, p.data().source);
+  return a;
+}
+
+SourceSetAnalysis ladder_rung(const ImuProblem& p, const SourceSet& s, const ImuParameters& z,
+                              const ImuParameters& h, const ImuParameterFlags& parameters,
+                              const ImuSolveOptions& o) {
+  SourceSetAnalysis a;
+  const Eigen::MatrixXd jw = start_analysis(p, s, z, o, a);
+  const Eigen::MatrixXd js = jw * h.asDiagonal();
+  const double thr = o.determination_threshold;
+  set_ranks(js, thr, a);
+  // The reference: the richest sources the data allow, every parameter of the set free.
+  SourceSet richest = SourceSet::only_norm();
+  if (p.data().has_accel) richest = SourceSet::norm_vertical();
+  if (p.data().has_accel && !p.data().transitions.empty()) richest = SourceSet::all();
+  SourceSetAnalysis ref;
+  const Eigen::VectorXd full =
+      z_variances(start_analysis(p, richest, z, o, ref), parameters, p.data().source);
+  // What this rung determines of the set; a parameter whose variance comes out below the
+  // reference's is only "determined" because another one is held (a_0 with K2 held under the
+  // norm): not determined either, and held in turn, until none is left.
+  ImuParameterFlags allowed = parameters;
+  for (int round = 0; round <= kNumImuParameters; ++round) {
+    select_determined(js, allowed, thr, a);
+    const Eigen::VectorXd var = z_variances(jw, a.estimated, p.data().source);
+    bool changed = false;
+    for (std::size_t i = 0; i < kNumImuParameters; ++i) {
+      const auto k = static_cast<Eigen::Index>(i);
+      if (a.estimated[i] && var[k] < full[k] * (1.0 - 1e-6)) {
+        allowed[i] = false;
+        changed = true;
+      }
+    }
+    if (!changed) break;
+  }
   a.bound = coefficient_spread(jw, a.estimated, p.data().source);
   return a;
 }
@@ -257,16 +339,9 @@ ImuSolution solve_imu(const ImuProblem& p, const SourceSet& s, const ImuParamete
   popt.cost_function_ownership = ceres::TAKE_OWNERSHIP;
   ceres::Problem problem(popt);
   problem.AddResidualBlock(new WhitenedImuCost(p, s, L, free, start), nullptr, x.data());
-  ceres::Solver::Options sopt;
-  sopt.minimizer_type = ceres::TRUST_REGION;
-  sopt.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
-  sopt.linear_solver_type = ceres::DENSE_QR;
-  sopt.max_num_iterations = o.lm.max_iterations;
-  sopt.function_tolerance = o.lm.function_tolerance;
-  sopt.parameter_tolerance = o.lm.parameter_tolerance;
-  sopt.gradient_tolerance = o.lm.gradient_tolerance;
-  sopt.num_threads = 1;
-  sopt.logging_type = ceres::SILENT;
+  ceres::Solver::Options sopt =
+      optim::detail::lm_solver_options({o.lm.max_iterations, o.lm.function_tolerance,
+                                        o.lm.gradient_tolerance, o.lm.parameter_tolerance});
   IterationReporter reporter(iteration);
   if (iteration) sopt.callbacks.push_back(&reporter);
   ceres::Solver::Summary summary;

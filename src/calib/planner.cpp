@@ -5,9 +5,11 @@
 
 #include <fmt/format.h>
 
+#include "fogcal/calib/imu_least_squares.hpp"
 #include "fogcal/core/error.hpp"
 #include "fogcal/geo/units.hpp"
 #include "fogcal/sim/attitudes.hpp"
+#include "fogcal/sim/rotation_simulator.hpp"
 #include "fogcal/sim/static_simulator.hpp"
 
 namespace fogcal::calib {
@@ -59,8 +61,80 @@ std::vector<Term> single_terms(const GyroNoiseOptions& n) {
   return out;
 }
 
+void judge(PlanPoint& p, const PlanTarget& t) {
+  p.meets_target = (t.scale_factor_ppm <= 0.0 || p.scale_factor_ppm <= t.scale_factor_ppm) &&
+                   (t.bias_dph <= 0.0 || p.bias_dph <= t.bias_dph) &&
+                   (t.misalignment_arcsec <= 0.0 || p.misalignment_arcsec <= t.misalignment_arcsec);
+}
+
+// The rungs of the ladder up to the requested source set.
+std::vector<SourceSet> rungs_up_to(const SourceSet& s) {
+  std::vector<SourceSet> out;
+  for (const SourceSet& r :
+       {SourceSet::only_norm(), SourceSet::norm_vertical(), SourceSet::all()}) {
+    const bool subset =
+        (!r.norm || s.norm) && (!r.vertical || s.vertical) && (!r.rotation || s.rotation);
+    if (subset && !(r == s)) out.push_back(r);
+  }
+  out.push_back(s);
+  return out;
+}
+
+// The joint gyro + accelerometer bound of a hand-rotated schedule over the set's attitudes.
+PlanPoint evaluate_imu(const AttitudeSet& set, double dwell, const PlanOptions& o,
+                       const GyroNoiseOptions& noise) {
+  RotationSimOptions sim = RotationSimOptions::noise_free();
+  sim.means_only = true;
+  sim.schedule.attitudes = set.attitudes;
+  sim.schedule.site = o.site;
+  sim.schedule.dwell_s = dwell;
+  sim.gyro_truth = o.preset;
+  const RotationSimResult r = simulate_rotation_schedule(sim);
+  const ImuParameters z = imu_parameters(sim.gyro_truth, sim.accel_truth);
+  const ImuProblem problem(r.means, o.site, z);
+  ImuSolveOptions so;
+  so.lm.noise = noise;
+  so.accel_noise = o.accel_noise;
+  const ImuParameters half = so.prior.half_widths(sim.gyro_truth, sim.accel_truth);
+  const ImuParameterFlags fixed = analyse_sources(problem, SourceSet::all(), z, half, so).estimated;
+  PlanPoint p;
+  p.dwell_s = dwell;
+  p.experiment_s = static_cast<double>(r.schedule.total_samples) * r.schedule.dt_s();
+  for (const SourceSet& s : rungs_up_to(o.sources)) {
+    const SourceSetAnalysis a = ladder_rung(problem, s, z, half, fixed, so);
+    PlanRung g;
+    g.sources = s.name();
+    // The worst axis; NaN (not determined by these sources) wins.
+    auto worst = [](double acc, double v) { return std::isnan(v) || v > acc ? v : acc; };
+    for (int i = 0; i < 3; ++i) {
+      const auto k = static_cast<std::size_t>(Kgx + i), w = static_cast<std::size_t>(wxo + i);
+      g.scale_factor_ppm = worst(g.scale_factor_ppm, 1e6 * a.bound.gyro[k] / o.preset[Kgx + i]);
+      g.bias_dph = worst(g.bias_dph, a.bound.gyro[w]);
+    }
+    for (int i = Egxy; i <= Egzy; ++i) {
+      const auto u = static_cast<std::size_t>(i);
+      const double v = std::isfinite(a.bound.gyro[u]) ? a.bound.gyro[u] : a.bound.gyro_gauge[u];
+      g.misalignment_arcsec = worst(g.misalignment_arcsec, v / units::kArcsec);
+    }
+    p.ladder.push_back(g);
+    if (s == o.sources) {
+      for (int i = 0; i < kNumCoefficients; ++i) {
+        const auto u = static_cast<std::size_t>(i);
+        p.bound.std_coefficients[u] =
+            std::isfinite(a.bound.gyro[u]) ? a.bound.gyro[u] : a.bound.gyro_gauge[u];
+      }
+    }
+  }
+  p.scale_factor_ppm = p.ladder.back().scale_factor_ppm;
+  p.bias_dph = p.ladder.back().bias_dph;
+  p.misalignment_arcsec = p.ladder.back().misalignment_arcsec;
+  judge(p, o.target);
+  return p;
+}
+
 PlanPoint evaluate(const AttitudeSet& set, double dwell, const PlanOptions& o,
                    const GyroNoiseOptions& noise) {
+  if (!(o.sources == SourceSet::only_norm())) return evaluate_imu(set, dwell, o, noise);
   StaticSimOptions sim;
   sim.truth = o.preset;
   sim.site = o.site;
@@ -85,10 +159,7 @@ PlanPoint evaluate(const AttitudeSet& set, double dwell, const PlanOptions& o,
         std::max(p.misalignment_arcsec,
                  p.bound.std_coefficients[static_cast<std::size_t>(i)] / units::kArcsec);
   }
-  const PlanTarget& t = o.target;
-  p.meets_target = (t.scale_factor_ppm <= 0.0 || p.scale_factor_ppm <= t.scale_factor_ppm) &&
-                   (t.bias_dph <= 0.0 || p.bias_dph <= t.bias_dph) &&
-                   (t.misalignment_arcsec <= 0.0 || p.misalignment_arcsec <= t.misalignment_arcsec);
+  judge(p, o.target);
   return p;
 }
 
@@ -118,6 +189,8 @@ void PlanOptions::validate() const {
   require_in_range("target.scale_factor_ppm", target.scale_factor_ppm, 0.0, 1e7);
   require_in_range("target.bias_dph", target.bias_dph, 0.0, 1e6);
   require_in_range("target.misalignment_arcsec", target.misalignment_arcsec, 0.0, 1e7);
+  if (sources.empty()) throw_option_error("sources", "no source given");
+  if (!(sources == SourceSet::only_norm())) accel_noise.validate();
 }
 
 PlanResult plan_experiment(const PlanOptions& options) {

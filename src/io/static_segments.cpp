@@ -76,10 +76,19 @@ Eigen::Vector3d robust_mean(const Eigen::Matrix<double, Eigen::Dynamic, 3>& X, s
     std::sort(buf.begin(), buf.end());
     med[a] = n % 2 ? buf[n / 2] : 0.5 * (buf[n / 2 - 1] + buf[n / 2]);
     const double spread = central_std(buf);
+    // The resolution of the data: the smallest step between distinct values (quantised data:
+    // one count; continuous data: tiny).
+    double step = 0.0;
+    for (std::size_t i = 1; i < n; ++i) {
+      const double d = buf[i] - buf[i - 1];
+      if (d > 0.0 && (step == 0.0 || d < step)) step = d;
+    }
     for (std::size_t i = 0; i < n; ++i)
       buf[i] = std::abs(X(static_cast<Eigen::Index>(begin + i), a) - med[a]);
-    // Quantised (integer-count) data can have MAD = 0: the central spread is the floor.
-    scale[a] = std::max(1.4826 * median_of(buf), spread);
+    // Quantised (integer-count) data can have MAD = 0: the central spread is the floor; and a
+    // sample one count from the median is never an outlier (with the remainder carried from
+    // sample to sample, as in a PSINS log, those counts hold the sub-count part of the mean).
+    scale[a] = std::max({1.4826 * median_of(buf), spread, step});
   }
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   std::size_t kept = 0;
@@ -116,9 +125,12 @@ std::vector<StaticSegment> detect_static_segments(const Eigen::Matrix<double, Ei
       med(static_cast<Eigen::Index>(j), a) = trimmed_mean(buf, 0.1);
     }
   }
-  // Robust noise of successive window medians, per axis.
+  // Robust noise of successive window medians, per axis. Quantised data (integer counts of a
+  // few units per sample, as in a PSINS text log) can make most successive summaries equal and
+  // that MAD 0; the floor is what the samples' own scatter predicts for the difference of two
+  // window means, sqrt(2 / w) times the median within-window standard deviation.
   Eigen::Vector3d thr;
-  std::vector<double> diffs(nw - 1);
+  std::vector<double> diffs(nw - 1), spreads(nw);
   for (int a = 0; a < 3; ++a) {
     for (std::size_t j = 1; j < nw; ++j) {
       diffs[j - 1] =
@@ -127,7 +139,14 @@ std::vector<StaticSegment> detect_static_segments(const Eigen::Matrix<double, Ei
     std::vector<double> tmp = diffs;
     const double c = median_of(tmp);
     for (auto& d : tmp) d = std::abs(d - c);
-    thr[a] = std::max(o.threshold_sigma * 1.4826 * median_of(tmp), o.min_threshold);
+    for (std::size_t j = 0; j < nw; ++j) {
+      const auto col =
+          N.col(a).segment(static_cast<Eigen::Index>(j * w), static_cast<Eigen::Index>(w));
+      spreads[j] = std::sqrt((col.array() - col.mean()).square().mean());
+    }
+    const double white = std::sqrt(2.0 / static_cast<double>(w)) * median_of(spreads);
+    thr[a] =
+        std::max(o.threshold_sigma * std::max(1.4826 * median_of(tmp), white), o.min_threshold);
   }
   // Runs of windows whose medians stay within the threshold of their predecessor.
   std::vector<std::pair<std::size_t, std::size_t>> runs;  // window index range [a, b)

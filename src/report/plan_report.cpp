@@ -26,12 +26,39 @@ std::string set_label(const calib::AttitudeSet& set) {
                : fmt::format("{} ({} attitudes)", set.name, set.attitudes.size());
 }
 
+// With sources beyond the norm: K ppm, bias and misalignment of every rung side by side.
+std::string ladder_table(const calib::SetPlan& sp, const calib::PlanTarget& t) {
+  const auto& rungs = sp.points.front().ladder;
+  std::string s = fmt::format(
+      "attitude set {} ({} attitudes), hand-rotated (single-axis turns), bound per source set:\n",
+      sp.set.name, sp.set.attitudes.size());
+  std::string head = fmt::format("  {:>10}  {:>10}", "dwell", "experiment");
+  for (const char* g : {"K ppm", "bias deg/h", "misal arcsec"}) {
+    for (const calib::PlanRung& r : rungs)
+      head += fmt::format("  {:>22}", fmt::format("{} {}", g, r.sources));
+  }
+  s += head + (t.any() ? "  target\n" : "\n");
+  for (const calib::PlanPoint& p : sp.points) {
+    s += fmt::format("  {:>10}  {:>10}", duration_text(p.dwell_s), duration_text(p.experiment_s));
+    for (const calib::PlanRung& r : p.ladder) s += fmt::format("  {:>22.3g}", r.scale_factor_ppm);
+    for (const calib::PlanRung& r : p.ladder) s += fmt::format("  {:>22.3g}", r.bias_dph);
+    for (const calib::PlanRung& r : p.ladder)
+      s += fmt::format("  {:>22.3g}", r.misalignment_arcsec);
+    s += t.any() ? (p.meets_target ? "  met\n" : "  -\n") : "\n";
+  }
+  return s;
+}
+
 }  // namespace
 
 std::string plan_table(const calib::PlanResult& r) {
   const calib::PlanTarget& t = r.options.target;
   std::string s;
   for (const calib::SetPlan& sp : r.sets) {
+    if (!sp.points.empty() && !sp.points.front().ladder.empty()) {
+      s += ladder_table(sp, t);
+      continue;
+    }
     s += fmt::format("attitude set {} ({} attitudes), {:.0f} s between dwells:\n", sp.set.name,
                      sp.set.attitudes.size(), r.options.transition_s);
     s += fmt::format("  {:>10}  {:>10}  {:>10}  {:>11}  {:>12}{}\n", "dwell", "experiment", "K ppm",
@@ -54,6 +81,7 @@ nlohmann::ordered_json plan_json(const calib::PlanResult& r) {
   j["noise"] = noise::to_json(o.noise.model());
   j["sf_jitter_ppm"] = o.noise.sf_jitter_ppm;
   j["transition_s"] = o.transition_s;
+  j["sources"] = o.sources.name();
   j["target"] = {{"scale_factor_ppm", o.target.scale_factor_ppm},
                  {"bias_dph", o.target.bias_dph},
                  {"misalignment_arcsec", o.target.misalignment_arcsec}};
@@ -73,6 +101,16 @@ nlohmann::ordered_json plan_json(const calib::PlanResult& r) {
       jp["scale_factor_ppm"] = p.scale_factor_ppm;
       jp["bias_dph"] = p.bias_dph;
       jp["misalignment_arcsec"] = p.misalignment_arcsec;
+      if (!p.ladder.empty()) {
+        nlohmann::ordered_json lj = nlohmann::ordered_json::array();
+        for (const calib::PlanRung& g : p.ladder) {
+          lj.push_back({{"sources", g.sources},
+                        {"scale_factor_ppm", g.scale_factor_ppm},
+                        {"bias_dph", g.bias_dph},
+                        {"misalignment_arcsec", g.misalignment_arcsec}});
+        }
+        jp["ladder"] = lj;
+      }
       jp["meets_target"] = p.meets_target;
       jp["std"] = coefficient_object(p.bound.std_coefficients);
       pts.push_back(std::move(jp));

@@ -21,7 +21,8 @@ enum Stream : std::uint64_t {
   kRecalSwarm = 3,
   kStaticLog = 4,
   kLakeLog = 5,
-  kDriftedStudy = 6
+  kDriftedStudy = 6,
+  kFullImu = 7
 };
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
@@ -148,6 +149,8 @@ ReproduceResult run_reproduction(const ReproduceOptions& o, const ReproduceProgr
   };
   experiment(r.static24h, "static24h", kStaticLog, nav::AlignmentMethod::static_fine, 60.0);
   experiment(r.lake, "lake", kLakeLog, nav::AlignmentMethod::moored, 1.0);
+  report("full IMU", 0.0);
+  r.full_imu = full_imu_section(derive_seed(o.seed, kFullImu), o.quick);
   r.wall_s = seconds_since(t0);
   report("done", 1.0);
   return r;

@@ -153,6 +153,7 @@ nlohmann::ordered_json reproduction_json(const ReproduceResult& r) {
       {"positions", r.table3.scenario.attitudes.empty() ? 24 : r.table3.scenario.attitudes.size()},
       {"noise", noise_json(r.table3.scenario.noise)}};
   j["table3_drifted"] = mcs_study_json(r.table3_drifted);
+  j["full_imu"] = r.full_imu.json;
   return j;
 }
 
@@ -447,6 +448,8 @@ std::string reproduction_markdown(const ReproduceResult& r) {
       "manoeuvres are far below what this sensor class delivers unaided; the paper does not say "
       "whether its SINS was damped or aided, so we report the free-inertial figure.\n",
       r.lake.duration_s / 3600.0, r.lake.runs.back().errors.final_m));
+  md += '\n';
+  md += r.full_imu.markdown;
   return md;
 }
 

@@ -107,25 +107,19 @@ void simulate_means(const RotationSimOptions& o, RotationSimResult& res) {
   }
   // Dwell-mean noise, exact joint distribution per axis.
   Eigen::Matrix3Xd gyro_noise = Eigen::Matrix3Xd::Zero(3, m), accel_noise = gyro_noise;
-  for (std::uint64_t a = 0; a < 3; ++a) {
-    const auto row = static_cast<Eigen::Index>(a);
-    if (!o.gyro_noise.axes[a].is_zero()) {
-      noise::NormalSampler normal(derive_seed(o.seed, kGyroNoise + a));
-      gyro_noise.row(row) =
+  auto draw = [&](const auto& model, std::uint64_t stream, Eigen::Matrix3Xd& out) {
+    for (std::uint64_t a = 0; a < 3; ++a) {
+      if (model.axes[a].is_zero()) continue;
+      noise::NormalSampler normal(derive_seed(o.seed, stream + a));
+      out.row(static_cast<Eigen::Index>(a)) =
           noise::DwellMeanSampler(
-              noise::dwell_mean_covariance(o.gyro_noise.axes[a], intervals, o.gyro_noise.flicker))
+              noise::dwell_mean_covariance(model.axes[a], intervals, model.flicker))
               .draw(normal)
               .transpose();
     }
-    if (!o.accel_noise.axes[a].is_zero()) {
-      noise::NormalSampler normal(derive_seed(o.seed, kAccelNoise + a));
-      accel_noise.row(row) =
-          noise::DwellMeanSampler(
-              noise::dwell_mean_covariance(o.accel_noise.axes[a], intervals, o.accel_noise.flicker))
-              .draw(normal)
-              .transpose();
-    }
-  }
+  };
+  draw(o.gyro_noise, kGyroNoise, gyro_noise);
+  draw(o.accel_noise, kAccelNoise, accel_noise);
   ImuDwellData& d = res.means;
   d.source = "simulated rotation schedule (means)";
   d.gyro_unit = GyroUnit::counts;

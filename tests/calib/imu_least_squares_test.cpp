@@ -1,6 +1,7 @@
 #include "fogcal/calib/imu_least_squares.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include <gtest/gtest.h>
@@ -206,6 +207,58 @@ TEST(ImuLeastSquares, InformationLadderEachSourceLowersEveryBound) {
   EXPECT_TRUE(std::isfinite(analyse_sources(p, sets[2], x.truth, x.half(), so).bound.accel[K2ax]));
 }
 
+TEST(ImuLeastSquares, LadderRungsShareOneParameterSet) {
+  // The ladder of fogcal calibrate: every rung on the parameter set the full sources determine
+  // (K2 included). Each added source lowers every bound it determines and determines a superset;
+  // the full rung is the full analysis' bound; under the norm the accelerometer offsets are not
+  // determined (a_0 + K2 g^2 only, gravity at +-g on each axis), nor Eayx Eazx Eazy.
+  Experiment x;
+  const RotationSimResult sim = simulate_rotation_schedule(x.o);
+  const ImuProblem p(sim.means, x.o.schedule.site, x.truth);
+  const ImuSolveOptions so;
+  const SourceSetAnalysis full = analyse_sources(p, SourceSet::all(), x.truth, x.half(), so);
+  const SourceSet sets[3] = {SourceSet::only_norm(), SourceSet::norm_vertical(), SourceSet::all()};
+  std::vector<SourceSetAnalysis> rungs;
+  for (const SourceSet& s : sets)
+    rungs.push_back(ladder_rung(p, s, x.truth, x.half(), full.estimated, so));
+  auto bound = [](const SourceSetAnalysis& a, int i) {
+    return i < kNumCoefficients ? a.bound.gyro[static_cast<std::size_t>(i)]
+                                : a.bound.accel[static_cast<std::size_t>(i - kNumCoefficients)];
+  };
+  for (int i = 0; i < kNumImuParameters; ++i) {
+    EXPECT_NEAR(bound(rungs[2], i), bound(full, i), 1e-6 * bound(full, i)) << i;
+  }
+  for (int rung = 1; rung < 3; ++rung) {
+    const SourceSetAnalysis& lo = rungs[static_cast<std::size_t>(rung - 1)];
+    const SourceSetAnalysis& hi = rungs[static_cast<std::size_t>(rung)];
+    for (std::size_t i = 0; i < kNumImuParameters; ++i) {
+      if (lo.estimated[i]) {
+        EXPECT_TRUE(hi.estimated[i]) << "rung " << rung << " z " << i;
+      }
+    }
+    for (int i = 0; i < kNumImuParameters; ++i) {
+      const double before = bound(lo, i), after = bound(hi, i);
+      if (std::isfinite(before)) {
+        EXPECT_LE(after, before * (1 + 1e-6)) << "rung " << rung << " coefficient " << i;
+      }
+    }
+  }
+  const SourceSetAnalysis& norm = rungs[0];
+  for (int i = axo; i <= azo; ++i) {
+    EXPECT_FALSE(norm.estimated[static_cast<std::size_t>(kAccelOffset + i)]) << i;
+    EXPECT_TRUE(std::isfinite(bound(rungs[2], kNumCoefficients + i))) << i;
+  }
+  for (int i = Kax; i <= Kaz; ++i)
+    EXPECT_TRUE(norm.estimated[static_cast<std::size_t>(kAccelOffset + i)]);
+  for (int i = Eayx; i <= Eazy; ++i) {
+    EXPECT_FALSE(norm.estimated[static_cast<std::size_t>(kAccelOffset + i)]);
+    EXPECT_TRUE(rungs[1].estimated[static_cast<std::size_t>(kAccelOffset + i)]);
+  }
+  // The gyro scale factors: the norm's ~190 ppm against a few ppm with the rotations.
+  EXPECT_GT(bound(norm, Kgx) / x.truth[Kgx] * 1e6, 100.0);
+  EXPECT_LT(bound(rungs[2], Kgx) / x.truth[Kgx] * 1e6, 5.0);
+}
+
 TEST(ImuLeastSquares, MonteCarloStdAttainsTheFullModelBound) {
   // Means-mode experiments (exact joint dwell-mean noise, sampled transitions): the spread of
   // the estimates over independent realisations against the Cramér-Rao bound at the truth.
@@ -243,6 +296,70 @@ TEST(ImuLeastSquares, MonteCarloStdAttainsTheFullModelBound) {
     EXPECT_NEAR(sd[i] / bound, 1.0, tol) << imu_parameter_name(i);
     EXPECT_LT(std::abs(mean[i] - x.truth[i]), 4.0 * bound / std::sqrt(runs))
         << "bias " << imu_parameter_name(i);
+  }
+}
+
+TEST(ImuLeastSquares, MonteCarloFromShortSampledLogs) {
+  // The whole path on raw samples (the dwell detector, robust means, transition windows) of 24
+  // short logs (24 dwells of 40 s at 50 Hz, independent noise, the same schedule): per group of
+  // coefficients, the pooled ratio sqrt(mean(sd^2 / bound^2)) is within 30 % of 1, the bound
+  // taken from the noise-free log of the same schedule at the truth.
+  const int runs = testing::sanitized() ? 6 : 24;
+  Experiment x(false);
+  x.o.means_only = false;
+  x.o.schedule.dwell_s = 40.0;
+  x.o.schedule.rate_hz = 50.0;
+  auto cut = [](RotationSimResult sim) {
+    sim.samples.position.reset();
+    return extract_imu_dwells(imu_samples_from_log(std::move(sim.samples), {}));
+  };
+  RotationSimOptions clean_o = x.o;
+  clean_o.gyro_noise = GyroNoiseOptions::none();
+  clean_o.accel_noise = AccelNoiseOptions::none();
+  const ImuDwellData clean = cut(simulate_rotation_schedule(clean_o));
+  ASSERT_EQ(clean.size(), 24);
+  const ImuProblem p0(clean, x.o.schedule.site, x.truth);
+  const ImuSolveOptions so;
+  // Bound with the noisy options' noise model (the clean log only fixes the geometry).
+  ImuSolveOptions bound_o = so;
+  bound_o.lm.noise = x.o.gyro_noise;
+  bound_o.accel_noise = x.o.accel_noise;
+  const SourceSetAnalysis a = analyse_sources(p0, SourceSet::all(), x.truth, x.half(), bound_o);
+  ImuSolveOptions fit_o = bound_o;
+  Eigen::MatrixXd est(kNumImuParameters, runs);
+  for (int r = 0; r < runs; ++r) {
+    RotationSimOptions o = x.o;
+    o.seed = 9000 + static_cast<std::uint64_t>(r);
+    const ImuProblem p(cut(simulate_rotation_schedule(o)), o.schedule.site, x.preset);
+    est.col(r) = solve_imu(p, SourceSet::all(), x.preset, a.estimated, fit_o).z;
+  }
+  const Eigen::VectorXd mean = est.rowwise().mean();
+  const Eigen::VectorXd var = (est.colwise() - mean).array().square().rowwise().sum() / (runs - 1);
+  Eigen::Matrix<double, kNumImuParameters, kNumImuParameters> cov;
+  {
+    const Eigen::MatrixXd L = imu_weight_factor(p0, SourceSet::all(), x.truth, bound_o);
+    Eigen::VectorXd r;
+    Eigen::MatrixXd j;
+    p0.evaluate(SourceSet::all(), x.truth, r, &j);
+    coefficient_spread(L.triangularView<Eigen::Lower>().solve(j), a.estimated, "bound", &cov);
+  }
+  struct Group {
+    const char* name;
+    std::vector<int> z;
+  };
+  const Group groups[] = {{"gyro K", {0, 1, 2}},
+                          {"gyro bias", {3, 4, 5}},
+                          {"gyro misalignments", {6, 7, 8, 9, 10, 11}},
+                          {"accel K", {12, 13, 14}},
+                          {"accel bias", {15, 16, 17}},
+                          {"accel misalignments", {18, 19, 20}}};
+  const double tol = testing::sanitized() ? 0.8 : 0.3;
+  for (const Group& g : groups) {
+    double ratio2 = 0.0;
+    for (int i : g.z) ratio2 += var[i] / cov(i, i);
+    const double pooled = std::sqrt(ratio2 / static_cast<double>(g.z.size()));
+    EXPECT_NEAR(pooled, 1.0, tol) << g.name;
+    std::printf("MC short logs %-20s sd/bound %.3f (%d runs)\n", g.name, pooled, runs);
   }
 }
 

@@ -139,7 +139,8 @@ TEST(ImuProblem, JacobianMatchesCentralDifferences) {
   Eigen::MatrixXd j;
   p.evaluate(SourceSet::all(), f.near, r, &j);
   Eigen::VectorXd scale(r.size());
-  scale << Eigen::VectorXd::Constant(24, 1e-6), Eigen::VectorXd::Constant(72, 1e-3),
+  ASSERT_EQ(r.size(), 24 + 48 + 46);
+  scale << Eigen::VectorXd::Constant(24, 1e-6), Eigen::VectorXd::Constant(48, 1e-3),
       Eigen::VectorXd::Constant(46, 1e-6);  // a typical noise per residual kind
   for (int c = 0; c < kNumImuParameters; ++c) {
     const double h = c < 3 ? 1e-4 * f.near[c] : (c < 6 ? 1e-2 : 1e-6);

@@ -90,6 +90,37 @@ TEST(Planner, MoreAttitudesGiveATighterBound) {
   EXPECT_GT(r.sets[0].points[0].bias_dph, r.sets[1].points[0].bias_dph);
 }
 
+TEST(Planner, VerticalAndRotationSourcesShowWhatTheyBuy) {
+  // The paper's gyro, a navigation-grade accelerometer, the 24 cube attitudes by hand: each rung
+  // of the ladder lowers the scale-factor bound, the rotations by far (a few ppm against ~100+);
+  // the norm leaves the individual misalignments gauge-fixed, the vertical determines them.
+  PlanOptions o;
+  o.dwell_s = {60.0, 300.0};
+  o.sources = SourceSet::all();
+  const PlanResult r = plan_experiment(o);
+  ASSERT_EQ(r.sets.size(), 1u);
+  for (const PlanPoint& p : r.sets[0].points) {
+    ASSERT_EQ(p.ladder.size(), 3u);
+    EXPECT_EQ(p.ladder[0].sources, "norm");
+    EXPECT_EQ(p.ladder[2].sources, "norm+vertical+rotation");
+    EXPECT_GT(p.ladder[0].scale_factor_ppm, 50.0);
+    EXPECT_LT(p.ladder[1].scale_factor_ppm, p.ladder[0].scale_factor_ppm);
+    EXPECT_LT(p.ladder[2].scale_factor_ppm, 0.2 * p.ladder[1].scale_factor_ppm);
+    EXPECT_LT(p.ladder[2].bias_dph, p.ladder[0].bias_dph * (1 + 1e-9));
+    EXPECT_DOUBLE_EQ(p.scale_factor_ppm, p.ladder[2].scale_factor_ppm);
+    EXPECT_TRUE(std::isfinite(p.bound.std_coefficients[Egxy]));
+  }
+  // Longer dwells: the dwell-mean noise falls, the bound with it.
+  EXPECT_LT(r.sets[0].points[1].bias_dph, r.sets[0].points[0].bias_dph);
+  // norm+vertical alone: two rungs.
+  o.sources = SourceSet::norm_vertical();
+  o.dwell_s = {300.0};
+  const PlanResult v = plan_experiment(o);
+  ASSERT_EQ(v.sets[0].points[0].ladder.size(), 2u);
+  EXPECT_NEAR(v.sets[0].points[0].scale_factor_ppm, r.sets[0].points[1].ladder[1].scale_factor_ppm,
+              1e-6 * v.sets[0].points[0].scale_factor_ppm);
+}
+
 TEST(Planner, BadOptionsNameTheField) {
   PlanOptions o;
   o.sets = {{"few", {Attitude{}, Attitude{}}}};

@@ -51,6 +51,22 @@ TEST(CliPlan, SaysHowLongToDwellForAReachableTarget) {
   EXPECT_EQ(csv.rfind("set,dwell_s,experiment_s,Kgx,", 0), 0u);
 }
 
+TEST(CliPlan, SourcesShowTheLadderPerDwell) {
+  const fs::path d = cli_scratch("plan_sources");
+  const auto r = run_cli("plan --sources norm,vertical,rotation --dwell 60,300 --json " +
+                         (d / "p.json").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("K ppm norm+vertical+rotation"), std::string::npos) << r.output;
+  const auto j = nlohmann::json::parse(slurp(d / "p.json"));
+  EXPECT_EQ(j["sources"], "norm+vertical+rotation");
+  const auto& lad = j["sets"][0]["points"][1]["ladder"];
+  ASSERT_EQ(lad.size(), 3u);
+  EXPECT_LT(lad[2]["scale_factor_ppm"].get<double>(), lad[0]["scale_factor_ppm"].get<double>());
+  const auto bad = run_cli("plan --sources norm,tilt");
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.output.find("--sources"), std::string::npos) << bad.output;
+}
+
 TEST(CliPlan, UnreachableTargetNamesTheFloorAndStrictExits3) {
   const fs::path d = cli_scratch("plan_floor");
   const fs::path noise = write_noise(d, 0.0005, 0.005);

@@ -1,4 +1,5 @@
 // `fogcal reproduce --quick` end to end: every table parses, every figure is a valid PNG.
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 
@@ -57,6 +58,15 @@ TEST(CliReproduce, QuickRunWritesAValidReport) {
     EXPECT_TRUE(j.contains(key)) << key;
   }
   EXPECT_EQ(j["seed"].get<int>(), 7);
+  // The full-IMU section: the same data, norm alone against all three sources.
+  ASSERT_EQ(j["full_imu"]["coefficients"].size(), 24u);
+  {
+    const auto& kgx = j["full_imu"]["coefficients"][0];
+    EXPECT_EQ(kgx["coefficient"], "Kgx");
+    EXPECT_LT(kgx["full_std"].get<double>(), 0.1 * kgx["norm_std"].get<double>());
+    EXPECT_LT(std::abs(kgx["full_error"].get<double>()), 5.0 * kgx["full_std"].get<double>());
+    EXPECT_TRUE(j["full_imu"]["coefficients"][6]["norm_std"].is_null());  // Egxy alone
+  }
   EXPECT_EQ(j["table5"]["rows"].size(), 5u);
   EXPECT_EQ(j["table6"]["rows"].size(), 5u);
   for (const auto& row : j["table5"]["rows"]) {
@@ -67,6 +77,7 @@ TEST(CliReproduce, QuickRunWritesAValidReport) {
     EXPECT_TRUE(j["table3"]["methods"].contains(m)) << m;
   }
   const std::string md = slurp(d / "report.md");
+  EXPECT_NE(md.find("## Full-IMU calibration"), std::string::npos);
   EXPECT_GE(count_valid_tables(md), 5);
   // Every figure the report shows exists and is a PNG, with its CSV beside it.
   int figures = 0;

@@ -89,9 +89,14 @@ struct ImuCalibrationReport {
   ImuCoefficients preset;
   bool preset_given = false;
   ImuCoefficients estimate;
-  CoefficientSpread std;                  ///< (J^T C^-1 J)^-1 at the solution; NaN: held
-  SourceSetAnalysis observability;        ///< of the sources used, at the preset
-  std::vector<SourceSetAnalysis> ladder;  ///< norm, norm+vertical, all three at the estimate
+  CoefficientSpread std;            ///< (J^T C^-1 J)^-1 at the solution; NaN: held
+  SourceSetAnalysis observability;  ///< of the sources used, at the preset
+  /// norm, norm+vertical, all three at the estimate, each for the parameter set
+  /// `ladder_parameters` (what the richest set determines): `estimated` of a rung = determined.
+  std::vector<SourceSetAnalysis> ladder;
+  ImuParameterFlags ladder_parameters{};
+  /// Footnote of the ladder: the parameter set and what each rung leaves undetermined.
+  std::string ladder_footnote() const;
   ImuSolution solution;
   std::vector<DwellDiagnostics> dwells;
   std::vector<TransitionDiagnostics> transitions;

@@ -122,6 +122,23 @@ CoefficientSpread coefficient_spread(
     std::string_view what,
     Eigen::Matrix<double, kNumImuParameters, kNumImuParameters>* covariance = nullptr);
 
+/// Standard deviations of the canonical coefficients from a covariance of z (held parameters:
+/// zero rows and columns; `estimated` says which are not held).
+CoefficientSpread spread_from_covariance(
+    const Eigen::Matrix<double, kNumImuParameters, kNumImuParameters>& covariance,
+    const ImuParameterFlags& estimated);
+
+/// One rung of the information ladder: the Cramér-Rao bound of source set `s` for the parameter
+/// set `parameters`, the same for every rung, so that rungs differ in information, not in model.
+/// Of the set, the rung estimates what its sources determine (the greedy selection above); the
+/// rest is held. A parameter whose variance then comes out below the reference's (the richest
+/// sources the data allow, the whole set free) owes it to a held one (a_0 with K2 held under
+/// the norm) and is not determined either; it is held in turn until none is left. Not
+/// determined: NaN in `bound`, false in `estimated`. The ranks are those of analyse_sources.
+SourceSetAnalysis ladder_rung(const ImuProblem& problem, const SourceSet& s, const ImuParameters& z,
+                              const ImuParameters& half_widths, const ImuParameterFlags& parameters,
+                              const ImuSolveOptions& options);
+
 /// The lower Cholesky factor of the weights of `s` at z (calib/least_squares.hpp Weighting).
 Eigen::MatrixXd imu_weight_factor(const ImuProblem& problem, const SourceSet& s,
                                   const ImuParameters& z, const ImuSolveOptions& options);

@@ -17,6 +17,15 @@
 /// the noise model alone, and the term whose bound comes closest to the full one is named.
 /// Bias instability (flicker) does not average away, so the floor is often reached within the
 /// grid.
+///
+/// Sources (`sources`, default the norm alone: the gyro-only bound above). With the vertical or
+/// the rotations the experiment is a hand-rotated one with accelerometers: the schedule of
+/// sim/rotation_schedule.hpp over the set's attitudes (single-axis turns, 10-90 deg/s; the
+/// turns' own durations replace `transition_s` in the bound) and the joint bound of
+/// calib/imu_least_squares.hpp (ladder_rung: gyro and accelerometer, one parameter set for
+/// every rung, the accelerometer noise `accel_noise`). Each point then also carries the ladder
+/// norm, norm+vertical, norm+vertical+rotation up to the requested set, so that the plan shows
+/// what each source buys at each dwell.
 #pragma once
 
 #include <optional>
@@ -24,9 +33,11 @@
 #include <vector>
 
 #include "fogcal/calib/cramer_rao.hpp"
+#include "fogcal/calib/imu_problem.hpp"
 #include "fogcal/geo/attitude.hpp"
 #include "fogcal/geo/geodetic.hpp"
 #include "fogcal/model/coefficients.hpp"
+#include "fogcal/sim/accel_noise.hpp"
 #include "fogcal/sim/gyro_noise.hpp"
 
 namespace fogcal::calib {
@@ -54,7 +65,17 @@ struct PlanOptions {
   std::vector<double> dwell_s;
   double transition_s = 60.0;  ///< time between dwells (the noise runs on)
   PlanTarget target;
-  void validate() const;  ///< OptionError naming the field
+  SourceSet sources = SourceSet::only_norm();
+  AccelNoiseOptions accel_noise;  ///< with the vertical or rotation sources
+  void validate() const;          ///< OptionError naming the field
+};
+
+/// The group summary of one source set's bound (see PlanPoint).
+struct PlanRung {
+  std::string sources;  ///< "norm", "norm+vertical", ...
+  double scale_factor_ppm = 0.0;
+  double bias_dph = 0.0;
+  double misalignment_arcsec = 0.0;  ///< individual when determined, else gauge-fixed
 };
 
 /// The bound of one attitude set at one dwell, and its summary per group.
@@ -66,6 +87,9 @@ struct PlanPoint {
   double bias_dph = 0.0;             ///< worst axis
   double misalignment_arcsec = 0.0;  ///< worst misalignment (gauge-fixed)
   bool meets_target = false;
+  /// With sources beyond the norm: the ladder up to the requested set (the last rung is the
+  /// point's own summary).
+  std::vector<PlanRung> ladder;
 };
 
 struct SetPlan {

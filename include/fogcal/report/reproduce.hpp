@@ -28,6 +28,7 @@
 #include "fogcal/io/trajectory_log.hpp"
 #include "fogcal/model/coefficients.hpp"
 #include "fogcal/nav/navigate.hpp"
+#include "fogcal/report/full_imu_section.hpp"
 
 namespace fogcal::report {
 
@@ -77,6 +78,7 @@ struct ReproduceResult {
   std::vector<CoefficientSet> sets;
   NavExperiment static24h;
   NavExperiment lake;
+  FullImuSection full_imu;  ///< norm-only against full IMU calibration (report/full_imu_section)
   double wall_s = 0.0;
 };
 

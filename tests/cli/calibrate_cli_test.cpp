@@ -1,0 +1,226 @@
+// fogcal calibrate end to end: the samples CSV, the PSINS text and binary logs of one simulated
+// hand-rotated experiment give the same calibration; the bad inputs of issue 10 are refused
+// with one error naming the file, and nothing is written.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "cli_test_util.hpp"
+#include "fogcal/io/psins_imu.hpp"
+#include "fogcal/io/samples_csv.hpp"
+#include "fogcal/sim/rotation_simulator.hpp"
+
+namespace fogcal::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+// One short experiment (24 dwells of 40 s at 50 Hz) in every input format, written once.
+struct Logs {
+  fs::path dir = cli_scratch("calibrate");
+  RotationSimOptions o;
+  RotationSimResult sim;
+  fs::path csv, bin32, bin64, imu;
+
+  Logs() {
+    o.schedule.dwell_s = 40.0;
+    o.schedule.rate_hz = 50.0;
+    o.seed = o.schedule.seed = 11;
+    sim = simulate_rotation_schedule(o);
+    csv = dir / "rot.csv";
+    write_samples_csv(csv, sim.samples, false);
+    // PSINS logs hold physical increments: the gyro outputs divided by the true scale factors
+    // (so the calibrated Kg is 1 per deg/h up to the noise), the accelerometers as they are.
+    RawImuLog raw = raw_imu_log(sim);
+    for (int i = 0; i < 3; ++i) raw.gyro.row(i) /= o.gyro_truth[Kgx + i];
+    raw.gyro_unit = GyroUnit::dph;
+    const ImuLog si = si_increments(raw);
+    bin32 = dir / "rot32.dat";
+    bin64 = dir / "rot64.dat";
+    imu = dir / "rot.imu";
+    write_psins_binary(bin32, si, 4, false);
+    write_psins_binary(bin64, si, 8, false);
+    write_psins_imu(imu, si, false);
+  }
+  static Logs& get() {
+    static Logs logs;
+    return logs;
+  }
+  std::vector<std::string> csv_lines() const {
+    std::ifstream in(csv);
+    std::vector<std::string> lines;
+    for (std::string l; std::getline(in, l);) lines.push_back(l);
+    return lines;
+  }
+  fs::path write_lines(const std::string& name, const std::vector<std::string>& lines) const {
+    const fs::path p = dir / name;
+    std::ofstream out(p);
+    for (const auto& l : lines) out << l << '\n';
+    return p;
+  }
+  // Sample index of the middle of transition k.
+  std::size_t mid_turn(std::size_t k) const {
+    const RotationSchedule& s = sim.schedule;
+    return (s.dwell_start[k] + s.dwell_samples + s.dwell_start[k + 1]) / 2;
+  }
+};
+
+nlohmann::json calibrate_json(const fs::path& log, const std::string& extra,
+                              CliRun* run = nullptr) {
+  const fs::path json = log.string() + ".json";
+  fs::remove(json);
+  const CliRun r =
+      run_cli("calibrate " + log.string() + " --lat 45.7 --json " + json.string() + " " + extra);
+  if (run != nullptr) *run = r;
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  if (r.exit_code != 0) return {};
+  return nlohmann::json::parse(slurp(json));
+}
+
+// A bad input: exit code 1, the file named, the expected words, no output written.
+void expect_refused(const fs::path& log, const std::string& extra,
+                    const std::vector<std::string>& words) {
+  const fs::path json = log.string() + ".json", out = log.string() + ".coef.json";
+  fs::remove(json);
+  fs::remove(out);
+  const CliRun r = run_cli("calibrate " + log.string() + " --lat 45.7 --json " + json.string() +
+                           " --out " + out.string() + " " + extra);
+  EXPECT_NE(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find(log.filename().string()), std::string::npos) << r.output;
+  for (const auto& w : words)
+    EXPECT_NE(r.output.find(w), std::string::npos) << w << "\n" << r.output;
+  EXPECT_FALSE(fs::exists(json));
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(CalibrateCli, SamplesCsvRecoversBothTriadsWithinTheirStd) {
+  const Logs& L = Logs::get();
+  CliRun run;
+  const nlohmann::json j = calibrate_json(L.csv, "--out " + (L.dir / "coef.json").string(), &run);
+  ASSERT_FALSE(j.empty());
+  for (const char* key : {"gyro", "accel", "std", "observable", "sources", "crlb", "dwells",
+                          "transitions", "wall_s"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_EQ(j["dwells"].size(), 24u);
+  EXPECT_EQ(j["transitions"].size(), 23u);
+  for (std::size_t i = 0; i < kNumCoefficients; ++i) {
+    const std::string k(kCoefficientNames[i]);
+    const double e = j["gyro"][k], s = j["std"]["gyro"][k];
+    EXPECT_LT(std::abs(e - L.o.gyro_truth[static_cast<int>(i)]), 5.0 * s) << k;
+  }
+  for (std::size_t i = 0; i < kNumAccelCoefficients; ++i) {
+    const std::string k(kAccelCoefficientNames[i]);
+    const double e = j["accel"][k], s = j["std"]["accel"][k];
+    EXPECT_LT(std::abs(e - L.o.accel_truth[static_cast<int>(i)]), 5.0 * s) << k;
+  }
+  // The ladder: one parameter set for every rung, and its footnote.
+  EXPECT_EQ(j["crlb"]["parameters"].size(), 24u);
+  EXPECT_NE(run.output.find("Every rung estimates the same 24 parameters"), std::string::npos)
+      << run.output;
+  EXPECT_TRUE(fs::exists(L.dir / "coef.json"));
+}
+
+TEST(CalibrateCli, PsinsTextAndBinaryLogsGiveTheSameCalibration) {
+  const Logs& L = Logs::get();
+  const nlohmann::json b64 = calibrate_json(L.bin64, "--format psins-bin64");
+  const nlohmann::json b32 = calibrate_json(L.bin32, "--format psins-bin32");
+  const nlohmann::json txt = calibrate_json(L.imu, "--format psins");
+  ASSERT_FALSE(b64.empty() || b32.empty() || txt.empty());
+  EXPECT_EQ(b64["format"], "psins-bin64");
+  EXPECT_EQ(b32["format"], "psins-bin32");
+  for (std::size_t i = 0; i < kNumCoefficients; ++i) {
+    const std::string k(kCoefficientNames[i]);
+    const double s = b64["std"]["gyro"][k];
+    // Physical units: Kg = 1 per deg/h up to the noise.
+    if (i <= Kgz) {
+      EXPECT_NEAR(static_cast<double>(b64["gyro"][k]), 1.0, 5.0 * s) << k;
+    }
+    // float32 stamps and values, 0.1 arcsec / 125 ug s counts: well inside the std.
+    EXPECT_NEAR(static_cast<double>(b32["gyro"][k]), static_cast<double>(b64["gyro"][k]), 0.3 * s)
+        << k;
+    EXPECT_NEAR(static_cast<double>(txt["gyro"][k]), static_cast<double>(b64["gyro"][k]), 0.5 * s)
+        << k;
+  }
+  for (std::size_t i = 0; i < kNumAccelCoefficients; ++i) {
+    const std::string k(kAccelCoefficientNames[i]);
+    const double s = b64["std"]["accel"][k], truth = L.o.accel_truth[static_cast<int>(i)];
+    EXPECT_LT(std::abs(static_cast<double>(b64["accel"][k]) - truth), 5.0 * s) << k;
+    EXPECT_NEAR(static_cast<double>(b32["accel"][k]), static_cast<double>(b64["accel"][k]), 0.3 * s)
+        << k;
+    EXPECT_NEAR(static_cast<double>(txt["accel"][k]), static_cast<double>(b64["accel"][k]), 0.5 * s)
+        << k;
+  }
+}
+
+TEST(CalibrateCli, NoAccelerometerColumnsMeansTheNormOnly) {
+  const Logs& L = Logs::get();
+  std::vector<std::string> lines = L.csv_lines();
+  for (auto& l : lines) {  // t,Ngx,Ngy,Ngz,ax,ay,az,position -> t,Ngx,Ngy,Ngz,position
+    std::vector<std::string> f;
+    std::stringstream ss(l);
+    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+    ASSERT_EQ(f.size(), 8u);
+    l = f[0] + "," + f[1] + "," + f[2] + "," + f[3] + "," + f[7];
+  }
+  const fs::path gyro_only = L.write_lines("gyro_only.csv", lines);
+  expect_refused(gyro_only, "", {"no accelerometer data", "--sources norm"});
+  const nlohmann::json j = calibrate_json(gyro_only, "--sources norm");
+  ASSERT_FALSE(j.empty());
+  EXPECT_EQ(j["sources"], nlohmann::json::array({"norm"}));
+  EXPECT_TRUE(j["accel"].is_null());
+}
+
+TEST(CalibrateCli, FewerThanNineDwells) {
+  const Logs& L = Logs::get();
+  std::vector<std::string> lines = L.csv_lines();
+  lines.resize(1 + L.sim.schedule.dwell_start[8] - 5);  // header, 8 dwells and a turn
+  expect_refused(L.write_lines("eight.csv", lines), "", {"8 static dwell(s) found", "at least 9"});
+}
+
+TEST(CalibrateCli, GapOrRateChangeInATransition) {
+  const Logs& L = Logs::get();
+  std::vector<std::string> lines = L.csv_lines();
+  const std::size_t mid = 1 + L.mid_turn(3);
+  std::vector<std::string> gap = lines;
+  gap.erase(gap.begin() + static_cast<long>(mid), gap.begin() + static_cast<long>(mid + 5));
+  expect_refused(L.write_lines("gap.csv", gap), "", {"a gap or a sample-rate change"});
+  // Every other sample dropped through transition 5: 25 Hz where the log is at 50 Hz.
+  std::vector<std::string> slow;
+  const std::size_t a = 1 + L.mid_turn(5) - 20, b = a + 40;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    if (i < a || i >= b || (i - a) % 2 == 0) slow.push_back(lines[i]);
+  }
+  expect_refused(L.write_lines("rate.csv", slow), "", {"sample-rate change", "0.04 s"});
+}
+
+TEST(CalibrateCli, DwellsTooShortToAverage) {
+  const fs::path dir = cli_scratch("calibrate_short");
+  const fs::path log = dir / "short.csv";
+  const CliRun sim =
+      run_cli("simulate static --samples --rotations --dwell 12 --rate 20 --out " + log.string());
+  ASSERT_EQ(sim.exit_code, 0) << sim.output;
+  expect_refused(log, "", {"needed to average a dwell", "--min-dwell"});
+}
+
+TEST(CalibrateCli, UnknownFormat) {
+  const Logs& L = Logs::get();
+  const fs::path junk = L.write_lines("junk.txt", {"this is not an IMU log", "1 2 three"});
+  const fs::path json = junk.string() + ".json";
+  const CliRun r = run_cli("calibrate " + junk.string() + " --lat 45 --json " + json.string());
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("junk.txt"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(json));
+  const CliRun f = run_cli("calibrate " + L.csv.string() + " --lat 45 --format psins-bin16");
+  EXPECT_NE(f.exit_code, 0);
+  EXPECT_NE(f.output.find("psins-bin32"), std::string::npos) << f.output;  // the choices
+}
+
+}  // namespace
+}  // namespace fogcal::testing
