@@ -314,10 +314,10 @@ SourceSetAnalysis ladder_rung(const ImuProblem& p, const SourceSet& s, const Imu
     bool changed = false;
     for (std::size_t i = 0; i < kNumImuParameters; ++i) {
       const auto k = static_cast<Eigen::Index>(i);
-      if (a.estimated[i] && var[k] < full[k] * (1.0 - 1e-6)) {
-        allowed[i] = false;
-        changed = true;
-      }
+      const bool artefact = a.estimated[i] && var[k] < full[k] * (1.0 - 1e-6);
+      changed = changed || artefact;
+      // What this round holds stays held: K2 must not come in for the a_0 it shadowed.
+      allowed[i] = a.estimated[i] && !artefact;
     }
     if (!changed) break;
   }

@@ -85,7 +85,9 @@ PlanPoint evaluate_imu(const AttitudeSet& set, double dwell, const PlanOptions& 
                        const GyroNoiseOptions& noise) {
   RotationSimOptions sim = RotationSimOptions::noise_free();
   sim.means_only = true;
-  sim.schedule.attitudes = set.attitudes;
+  // The 24 cube attitudes are visited as the experiment would: by 90 deg turns about body axes
+  // (the schedule's own tour of the same attitudes); any other set in its given order.
+  if (set.name != "24") sim.schedule.attitudes = set.attitudes;
   sim.schedule.site = o.site;
   sim.schedule.dwell_s = dwell;
   sim.gyro_truth = o.preset;

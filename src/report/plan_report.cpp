@@ -46,6 +46,10 @@ std::string ladder_table(const calib::SetPlan& sp, const calib::PlanTarget& t) {
       s += fmt::format("  {:>22.3g}", r.misalignment_arcsec);
     s += t.any() ? (p.meets_target ? "  met\n" : "  -\n") : "\n";
   }
+  s += "  (worst axis per group; misal: under the norm alone the individual misalignments are "
+       "not determined and the gauge-fixed std(Egij+Egji)/2 is shown, with the vertical or the "
+       "rotations the individual ones relative to the accelerometer frame; the 24 cube "
+       "attitudes are toured by 90 deg turns about body axes)\n";
   return s;
 }
 

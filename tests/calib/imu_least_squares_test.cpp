@@ -246,6 +246,8 @@ TEST(ImuLeastSquares, LadderRungsShareOneParameterSet) {
   const SourceSetAnalysis& norm = rungs[0];
   for (int i = axo; i <= azo; ++i) {
     EXPECT_FALSE(norm.estimated[static_cast<std::size_t>(kAccelOffset + i)]) << i;
+    // Nor K2: the norm sees a_0 + K2 g^2 only, and neither may stand in for the other.
+    EXPECT_FALSE(norm.estimated[static_cast<std::size_t>(kAccelOffset + K2ax + i - axo)]) << i;
     EXPECT_TRUE(std::isfinite(bound(rungs[2], kNumCoefficients + i))) << i;
   }
   for (int i = Kax; i <= Kaz; ++i)
