@@ -534,7 +534,8 @@ std::string ImuCalibrationReport::ladder_footnote() const {
         undetermined.empty() ? std::string() : fmt::format("; not: {}", names_of(undetermined)));
   }
   if (has_accel) {
-    s += "The gravity norm gives each accelerometer axis its scale factor and its offset; the "
+    s += "The gravity norm gives each accelerometer axis its scale factor and (K2 held) its "
+         "offset; the "
          "misalignments Eayx Eazx Eazy only when gravity takes directions off the body axes (at "
          "the cube's 24 attitudes |f| moves by them to second order only), and K2 only when an "
          "axis sees more than one size of |f_i| (at +-g, K2 g^2 is one more bias, so with K2 in "

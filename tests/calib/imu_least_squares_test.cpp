@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -296,6 +297,8 @@ TEST(ImuLeastSquares, MonteCarloStdAttainsTheFullModelBound) {
   for (int i : key) {
     const double bound = std::sqrt(cov(i, i));
     EXPECT_NEAR(sd[i] / bound, 1.0, tol) << imu_parameter_name(i);
+    std::printf("MC means %-10s sd/bound %.3f (%d runs)\n",
+                std::string(imu_parameter_name(i)).c_str(), sd[i] / bound, runs);
     EXPECT_LT(std::abs(mean[i] - x.truth[i]), 4.0 * bound / std::sqrt(runs))
         << "bias " << imu_parameter_name(i);
   }
