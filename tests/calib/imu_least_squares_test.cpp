@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include "imu_test_util.hpp"
+
 #include "calib_test_util.hpp"
 #include "fogcal/calib/least_squares.hpp"
 #include "fogcal/core/error.hpp"
@@ -145,14 +147,7 @@ TEST(ImuLeastSquares, NormOnlyAgreesWithTheNormRecalibration) {
   const ImuSolveOptions so;
   const SourceSetAnalysis a = analyse_sources(p, SourceSet::only_norm(), x.preset, x.half(), so);
   const ImuSolution s = solve_imu(p, SourceSet::only_norm(), x.preset, a.estimated, so);
-  StaticPositions pos;
-  pos.N.resize(24, 3);
-  for (int k = 0; k < 24; ++k) {
-    const ImuDwell& d = sim.means.dwells[static_cast<std::size_t>(k)];
-    pos.N.row(k) = d.gyro.transpose();
-    pos.start_s.push_back(d.start_s);
-    pos.dwell_s.push_back(d.dwell_s);
-  }
+  const StaticPositions pos = testing::gyro_positions(sim.means);
   Coefficients g0;
   AccelCoefficients a0;
   split_imu_parameters(x.preset, g0, a0);

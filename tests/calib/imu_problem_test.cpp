@@ -3,7 +3,9 @@
 #include <cmath>
 
 #include <gtest/gtest.h>
+
 #include <Eigen/Cholesky>
+#include "imu_test_util.hpp"
 
 #include "fogcal/calib/residual_noise.hpp"
 #include "fogcal/core/error.hpp"
@@ -164,14 +166,7 @@ TEST(ImuProblem, NormCovarianceIsTheNormPipelines) {
   const ImuProblem p(f.sim.means, f.o.schedule.site, f.near);
   const GyroNoiseOptions gyro;
   const Eigen::MatrixXd c = p.residual_covariance(SourceSet::all(), f.near, gyro, {});
-  StaticPositions pos;
-  pos.N.resize(24, 3);
-  for (int k = 0; k < 24; ++k) {
-    const ImuDwell& d = f.sim.means.dwells[static_cast<std::size_t>(k)];
-    pos.N.row(k) = d.gyro.transpose();
-    pos.start_s.push_back(d.start_s);
-    pos.dwell_s.push_back(d.dwell_s);
-  }
+  const StaticPositions pos = testing::gyro_positions(f.sim.means);
   Coefficients g;
   AccelCoefficients a;
   split_imu_parameters(f.near, g, a);
