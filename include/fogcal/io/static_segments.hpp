@@ -1,16 +1,16 @@
 /// @file
 /// From raw samples to static positions.
 ///
-/// Robust position mean: per axis, the median and a robust scale, max(1.4826 MAD, standard
-/// deviation of the central 98 % of samples) — the second term keeps integer-count (quantised)
-/// data, whose MAD can be 0, usable; samples further than `reject_sigma` scales from the median
-/// on any axis are dropped and the rest averaged. A spike therefore never biases a position mean.
+/// Robust position mean: per axis, the median and a robust scale, max(1.4826 MAD, std of the
+/// central 98 % of samples, the data's resolution step) — the last two keep quantised data (MAD
+/// 0; one-count steps carrying the sub-count mean) usable; samples further than `reject_sigma`
+/// scales from the median on any axis are dropped, the rest averaged: spikes never bias a mean.
 ///
 /// Static-segment detector (unlabelled logs): the log is cut into windows of `window_s`; each
 /// window is summarised by its per-axis 10 %-trimmed mean (immune to spikes, not quantised like a
-/// median of integer counts). The window-to-window noise of those summaries is estimated robustly
-/// from the data (1.4826 MAD of successive differences), and a window whose median differs from the
-/// previous one by more than max(`threshold_sigma` x noise, `min_threshold`) on any axis starts a
+/// median of integer counts). Their noise: 1.4826 MAD of successive differences, at least sqrt(2/w)
+/// x the median within-window std (quantised data); a window whose median differs from the previous
+/// one by more than max(`threshold_sigma` x noise, `min_threshold`) on any axis starts a
 /// new segment or marks a motion. Runs of steady windows at least `min_duration_s` long become
 /// positions, trimmed by `trim_windows` windows at both ends (settling after a move). A steady
 /// rotation also looks steady, so runs whose rate norm is outside 0.5-1.5 x the median run's norm
