@@ -1,5 +1,9 @@
 #include "fogcal/io/samples_csv.hpp"
 
+#include <cstdint>
+#include <filesystem>
+#include <system_error>
+
 #include <fmt/format.h>
 
 #include "fogcal/core/error.hpp"
@@ -20,6 +24,15 @@ SampleLog read_samples_csv(const std::filesystem::path& path) {
   const int cp = t.column("position");
   std::vector<double> gyro, accel;
   if (cp >= 0) log.position.emplace();
+  // Room for every row at once (a row is at least ~40 bytes): growing vectors of a 2-h 100 Hz
+  // log would copy and page in hundreds of MB; untouched reserved pages cost nothing.
+  std::error_code ec;
+  const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
+  const std::size_t rows = ec ? 0 : static_cast<std::size_t>(bytes / 40);
+  log.t_s.reserve(rows);
+  gyro.reserve(3 * rows);
+  if (acc_cols == 3) accel.reserve(3 * rows);
+  if (cp >= 0) log.position->reserve(rows);
   while (t.next()) {
     const double time = t.number(ct);
     if (!log.t_s.empty() && !(time > log.t_s.back())) {

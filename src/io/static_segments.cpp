@@ -42,25 +42,34 @@ double median_sample_interval(const std::vector<double>& t) {
 
 namespace {
 
+// Reorders v so that [cut, n - cut) holds its central values (two selections, no sort).
+void partition_central(std::vector<double>& v, std::size_t cut) {
+  if (cut == 0) return;
+  const auto b = v.begin(), e = v.end();
+  const auto c = static_cast<std::ptrdiff_t>(cut);
+  std::nth_element(b, b + c, e);
+  std::nth_element(b + c, e - c, e);
+}
+
 // Mean of the central part of v (a fraction `trim` dropped at each end). Immune to a few
 // spikes and, unlike the median, not quantised on integer-count data.
 double trimmed_mean(std::vector<double>& v, double trim) {
-  std::sort(v.begin(), v.end());
   const auto cut = static_cast<std::size_t>(std::floor(trim * static_cast<double>(v.size())));
+  partition_central(v, cut);
   double sum = 0.0;
   for (std::size_t i = cut; i < v.size() - cut; ++i) sum += v[i];
   return sum / static_cast<double>(v.size() - 2 * cut);
 }
 
-// Standard deviation of the central 98 % of sorted values.
-double central_std(const std::vector<double>& sorted) {
-  const auto cut = static_cast<std::size_t>(std::floor(0.01 * static_cast<double>(sorted.size())));
+// Standard deviation of the central 98 % of the values (v is reordered).
+double central_std(std::vector<double>& v) {
+  const auto cut = static_cast<std::size_t>(std::floor(0.01 * static_cast<double>(v.size())));
+  partition_central(v, cut);
   double s1 = 0.0, s2 = 0.0;
-  const std::size_t n = sorted.size() - 2 * cut;
-  for (std::size_t i = cut; i < sorted.size() - cut; ++i) s1 += sorted[i];
+  const std::size_t n = v.size() - 2 * cut;
+  for (std::size_t i = cut; i < v.size() - cut; ++i) s1 += v[i];
   const double mean = s1 / static_cast<double>(n);
-  for (std::size_t i = cut; i < sorted.size() - cut; ++i)
-    s2 += (sorted[i] - mean) * (sorted[i] - mean);
+  for (std::size_t i = cut; i < v.size() - cut; ++i) s2 += (v[i] - mean) * (v[i] - mean);
   return std::sqrt(s2 / static_cast<double>(n));
 }
 
@@ -73,18 +82,15 @@ Eigen::Vector3d robust_mean(const Eigen::Matrix<double, Eigen::Dynamic, 3>& X, s
   std::vector<double> buf(n);
   for (int a = 0; a < 3; ++a) {
     for (std::size_t i = 0; i < n; ++i) buf[i] = X(static_cast<Eigen::Index>(begin + i), a);
-    std::sort(buf.begin(), buf.end());
-    med[a] = n % 2 ? buf[n / 2] : 0.5 * (buf[n / 2 - 1] + buf[n / 2]);
+    med[a] = median_of(buf);
     const double spread = central_std(buf);
-    // The resolution of the data: the smallest step between distinct values (quantised data:
-    // one count; continuous data: tiny).
+    // The resolution of the data near the median: the smallest non-zero distance of a sample
+    // from it (quantised data: one count, or half of one; continuous data: tiny).
     double step = 0.0;
-    for (std::size_t i = 1; i < n; ++i) {
-      const double d = buf[i] - buf[i - 1];
-      if (d > 0.0 && (step == 0.0 || d < step)) step = d;
-    }
-    for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t i = 0; i < n; ++i) {
       buf[i] = std::abs(X(static_cast<Eigen::Index>(begin + i), a) - med[a]);
+      if (buf[i] > 0.0 && (step == 0.0 || buf[i] < step)) step = buf[i];
+    }
     // Quantised (integer-count) data can have MAD = 0: the central spread is the floor; and a
     // sample one count from the median is never an outlier (with the remainder carried from
     // sample to sample, as in a PSINS log, those counts hold the sub-count part of the mean).
