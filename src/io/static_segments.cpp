@@ -42,25 +42,34 @@ double median_sample_interval(const std::vector<double>& t) {
 
 namespace {
 
+// Reorders v so that [cut, n - cut) holds its central values (two selections, no sort).
+void partition_central(std::vector<double>& v, std::size_t cut) {
+  if (cut == 0) return;
+  const auto b = v.begin(), e = v.end();
+  const auto c = static_cast<std::ptrdiff_t>(cut);
+  std::nth_element(b, b + c, e);
+  std::nth_element(b + c, e - c, e);
+}
+
 // Mean of the central part of v (a fraction `trim` dropped at each end). Immune to a few
 // spikes and, unlike the median, not quantised on integer-count data.
 double trimmed_mean(std::vector<double>& v, double trim) {
-  std::sort(v.begin(), v.end());
   const auto cut = static_cast<std::size_t>(std::floor(trim * static_cast<double>(v.size())));
+  partition_central(v, cut);
   double sum = 0.0;
   for (std::size_t i = cut; i < v.size() - cut; ++i) sum += v[i];
   return sum / static_cast<double>(v.size() - 2 * cut);
 }
 
-// Standard deviation of the central 98 % of sorted values.
-double central_std(const std::vector<double>& sorted) {
-  const auto cut = static_cast<std::size_t>(std::floor(0.01 * static_cast<double>(sorted.size())));
+// Standard deviation of the central 98 % of the values (v is reordered).
+double central_std(std::vector<double>& v) {
+  const auto cut = static_cast<std::size_t>(std::floor(0.01 * static_cast<double>(v.size())));
+  partition_central(v, cut);
   double s1 = 0.0, s2 = 0.0;
-  const std::size_t n = sorted.size() - 2 * cut;
-  for (std::size_t i = cut; i < sorted.size() - cut; ++i) s1 += sorted[i];
+  const std::size_t n = v.size() - 2 * cut;
+  for (std::size_t i = cut; i < v.size() - cut; ++i) s1 += v[i];
   const double mean = s1 / static_cast<double>(n);
-  for (std::size_t i = cut; i < sorted.size() - cut; ++i)
-    s2 += (sorted[i] - mean) * (sorted[i] - mean);
+  for (std::size_t i = cut; i < v.size() - cut; ++i) s2 += (v[i] - mean) * (v[i] - mean);
   return std::sqrt(s2 / static_cast<double>(n));
 }
 
@@ -73,13 +82,19 @@ Eigen::Vector3d robust_mean(const Eigen::Matrix<double, Eigen::Dynamic, 3>& X, s
   std::vector<double> buf(n);
   for (int a = 0; a < 3; ++a) {
     for (std::size_t i = 0; i < n; ++i) buf[i] = X(static_cast<Eigen::Index>(begin + i), a);
-    std::sort(buf.begin(), buf.end());
-    med[a] = n % 2 ? buf[n / 2] : 0.5 * (buf[n / 2 - 1] + buf[n / 2]);
+    med[a] = median_of(buf);
     const double spread = central_std(buf);
-    for (std::size_t i = 0; i < n; ++i)
+    // The resolution of the data near the median: the smallest non-zero distance of a sample
+    // from it (quantised data: one count, or half of one; continuous data: tiny).
+    double step = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
       buf[i] = std::abs(X(static_cast<Eigen::Index>(begin + i), a) - med[a]);
-    // Quantised (integer-count) data can have MAD = 0: the central spread is the floor.
-    scale[a] = std::max(1.4826 * median_of(buf), spread);
+      if (buf[i] > 0.0 && (step == 0.0 || buf[i] < step)) step = buf[i];
+    }
+    // Quantised (integer-count) data can have MAD = 0: the central spread is the floor; and a
+    // sample one count from the median is never an outlier (with the remainder carried from
+    // sample to sample, as in a PSINS log, those counts hold the sub-count part of the mean).
+    scale[a] = std::max({1.4826 * median_of(buf), spread, step});
   }
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   std::size_t kept = 0;
@@ -116,9 +131,12 @@ std::vector<StaticSegment> detect_static_segments(const Eigen::Matrix<double, Ei
       med(static_cast<Eigen::Index>(j), a) = trimmed_mean(buf, 0.1);
     }
   }
-  // Robust noise of successive window medians, per axis.
+  // Robust noise of successive window medians, per axis. Quantised data (integer counts of a
+  // few units per sample, as in a PSINS text log) can make most successive summaries equal and
+  // that MAD 0; the floor is what the samples' own scatter predicts for the difference of two
+  // window means, sqrt(2 / w) times the median within-window standard deviation.
   Eigen::Vector3d thr;
-  std::vector<double> diffs(nw - 1);
+  std::vector<double> diffs(nw - 1), spreads(nw);
   for (int a = 0; a < 3; ++a) {
     for (std::size_t j = 1; j < nw; ++j) {
       diffs[j - 1] =
@@ -127,7 +145,14 @@ std::vector<StaticSegment> detect_static_segments(const Eigen::Matrix<double, Ei
     std::vector<double> tmp = diffs;
     const double c = median_of(tmp);
     for (auto& d : tmp) d = std::abs(d - c);
-    thr[a] = std::max(o.threshold_sigma * 1.4826 * median_of(tmp), o.min_threshold);
+    for (std::size_t j = 0; j < nw; ++j) {
+      const auto col =
+          N.col(a).segment(static_cast<Eigen::Index>(j * w), static_cast<Eigen::Index>(w));
+      spreads[j] = std::sqrt((col.array() - col.mean()).square().mean());
+    }
+    const double white = std::sqrt(2.0 / static_cast<double>(w)) * median_of(spreads);
+    thr[a] =
+        std::max(o.threshold_sigma * std::max(1.4826 * median_of(tmp), white), o.min_threshold);
   }
   // Runs of windows whose medians stay within the threshold of their predecessor.
   std::vector<std::pair<std::size_t, std::size_t>> runs;  // window index range [a, b)
