@@ -115,7 +115,18 @@ fogcal_add_module(optim PUBLIC_DEPS fogcal_core PRIVATE_DEPS Pagmo::pagmo Ceres:
 fogcal_add_module(nav PUBLIC_DEPS fogcal_model fogcal_io PRIVATE_DEPS fmt::fmt TBB::tbb)
 fogcal_add_module(calib PUBLIC_DEPS fogcal_model fogcal_io fogcal_sim fogcal_optim
                   PRIVATE_DEPS Ceres::ceres fmt::fmt TBB::tbb)
-fogcal_add_module(report PUBLIC_DEPS fogcal_calib fogcal_nav fogcal_optim fogcal_noise PRIVATE_DEPS fmt::fmt TBB::tbb)
+fogcal_add_module(judge PUBLIC_DEPS fogcal_sim fogcal_nav fogcal_calib PRIVATE_DEPS fmt::fmt TBB::tbb)
+fogcal_add_module(report PUBLIC_DEPS fogcal_calib fogcal_nav fogcal_optim fogcal_noise fogcal_judge
+                  PRIVATE_DEPS fmt::fmt TBB::tbb)
+# The version and git commit that reports are stamped with (report/build_info.hpp), refreshed at
+# every build.
+set(FOGCAL_BUILD_INFO ${CMAKE_BINARY_DIR}/generated/fogcal_build_info.hpp)
+add_custom_target(fogcal_build_info
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${FOGCAL_BUILD_INFO}
+          -DVERSION=${PROJECT_VERSION} -P ${PROJECT_SOURCE_DIR}/cmake/build_info.cmake
+  BYPRODUCTS ${FOGCAL_BUILD_INFO} VERBATIM)
+add_dependencies(fogcal_report fogcal_build_info)
+target_include_directories(fogcal_report PRIVATE ${CMAKE_BINARY_DIR}/generated)
 
 add_library(fogcal INTERFACE)
 add_library(fogcal::fogcal ALIAS fogcal)

@@ -1,6 +1,5 @@
 // fogcal mcs: the simulated Monte Carlo study (Table 3, Figs. 1-4) with the Cramer-Rao bound
 // beside every estimator (calib/mcs_study.hpp).
-#include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -9,13 +8,13 @@
 #include <fmt/format.h>
 
 #include "cli_options.hpp"
+#include "cli_progress.hpp"
 #include "commands.hpp"
 #include "fogcal/calib/mcs_study.hpp"
 #include "fogcal/core/error.hpp"
 #include "fogcal/core/output_file.hpp"
 #include "fogcal/report/figure.hpp"
 #include "fogcal/report/mcs_report.hpp"
-#include "fogcal/report/progress_bar.hpp"
 
 namespace fogcal::cli {
 
@@ -25,6 +24,7 @@ struct McsArgs {
   std::string scenario, prior, json, table, plots;
   bool no_traces = false, force = false;
   NoiseFlags noise;
+  ProgressFlags progress;
   calib::McsStudyOptions o;
 };
 
@@ -56,16 +56,9 @@ void run(McsArgs& a, const CLI::App& sub) {
       check_output_path(p, a.force);
     }
   }
-  std::unique_ptr<report::ProgressBar> bar;
-  const calib::McsStudyResult r =
-      calib::run_mcs_study(o, [&](const std::string& method, int done, int total) {
-        if (!bar || bar->label() != method) {
-          if (bar) std::fputs(bar->finish().c_str(), stderr);
-          bar = std::make_unique<report::ProgressBar>(method);
-        }
-        std::fputs(bar->update(done, total).c_str(), stderr);
-      });
-  if (bar) std::fputs(bar->finish().c_str(), stderr);
+  report::ProgressReporter progress(stderr, a.progress.options());
+  const calib::McsStudyResult r = calib::run_mcs_study(o, progress.staged_counter());
+  progress.finish();
   const std::string table = report::table3_markdown(r);
   fmt::print("{}", table);
   if (!a.json.empty()) write_text_file(a.json, report::mcs_study_json(r).dump(2) + "\n", a.force);
@@ -112,6 +105,7 @@ void register_mcs(CLI::App& app) {
   sub->add_option("--table", a->table, "Write the Table 3 markdown here");
   sub->add_option("--plots", a->plots, "Write Figs. 1-4 (PNG + CSV + .gp) into this folder");
   sub->add_flag("--force", a->force, "Overwrite existing output files");
+  a->progress.add(*sub);
   sub->callback([a, sub] { run(*a, *sub); });
 }
 

@@ -1,22 +1,17 @@
-// fogcal navigate: re-navigate an IMU log with a coefficient set and report the positioning
-// errors (paper §5): alignment, mechanisation, errors against a reference or the start.
-#include <filesystem>
+// fogcal navigate: re-navigate an IMU log with one or several coefficient sets (one reading of
+// the log) and report the positioning errors with the linear model's prediction (paper §5).
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
+#include "cli_options.hpp"
+#include "cli_progress.hpp"
 #include "commands.hpp"
 #include "fogcal/core/output_file.hpp"
-#include "fogcal/geo/units.hpp"
-#include "fogcal/io/imu_csv.hpp"
-#include "fogcal/io/imu_reader.hpp"
-#include "fogcal/io/increments_text.hpp"
-#include "fogcal/io/psins_imu.hpp"
 #include "fogcal/io/reference_csv.hpp"
-#include "fogcal/model/coefficients.hpp"
-#include "fogcal/nav/navigate.hpp"
+#include "fogcal/judge/log_verdict.hpp"
 #include "fogcal/report/nav_figures.hpp"
 #include "fogcal/report/nav_report.hpp"
 
@@ -25,127 +20,114 @@ namespace fogcal::cli {
 namespace {
 
 struct NavigateArgs {
-  std::string imu;
-  std::string format = "auto";
-  std::string coefficients;
-  std::string align = "static";
-  double align_s = 300.0;
-  std::string reference;
+  std::string imu, reference, out, json, plot;
+  ImuFormat format = ImuFormat::automatic;
+  std::vector<std::string> coefficients;
   std::vector<double> position;  // lat_deg lon_deg h_m
-  double max_duration_s = 0.0;
-  double output_interval_s = 1.0;
-  std::string out;
-  std::string json;
-  std::string plot;
-  bool force = false;
+  nav::NavigateOptions o;
+  bool no_prediction = false, force = false;
+  ProgressFlags progress;
 };
 
-void run(const NavigateArgs& a) {
-  if (!a.out.empty()) check_output_path(a.out, a.force);
-  if (!a.json.empty()) check_output_path(a.json, a.force);
-  std::filesystem::path stem = a.plot;
+void run(NavigateArgs& a) {
+  const report::NavigatePlotPaths plot = report::navigate_plot_paths(a.plot);
+  std::vector<std::filesystem::path> outputs = {a.out, a.json};
   if (!a.plot.empty()) {
-    if (stem.extension() == ".png") stem.replace_extension();
-    // Every file write_figure makes, for the error plot and the trajectory plot.
-    for (const std::string& s : {stem.string(), stem.string() + "_trajectory"}) {
-      for (const char* ext : {".png", ".csv", ".gp"}) check_output_path(s + ext, a.force);
-    }
+    for (const auto& p : plot.all(!a.reference.empty())) outputs.push_back(p);
   }
-  const std::unique_ptr<ImuReader> reader =
-      open_imu_reader(a.imu, parse_enum(kImuFormatNames, a.format, "--format"));
-  const ImuHeader& log = reader->header();
-  std::optional<ImuCoefficients> c;
-  if (!a.coefficients.empty()) c = read_imu_coefficients(a.coefficients);
+  for (const auto& p : outputs) {
+    if (!p.empty()) check_output_path(p, a.force);
+  }
+  if (!a.out.empty() && a.coefficients.size() > 1) {
+    throw_option_error("--out", "writes one trajectory: give one coefficient set");
+  }
+  const auto reader = open_imu_reader(a.imu, a.format);
+  const std::vector<judge::CoefficientSet> sets = judge::read_coefficient_sets(a.coefficients);
   std::optional<TrajectoryLog> ref;
   if (!a.reference.empty()) ref = read_reference_csv(a.reference);
-  nav::NavigateOptions o;
-  o.alignment.method = nav::alignment_method_from_string(a.align);
-  o.alignment.align_s = a.align_s;
-  if (o.alignment.method == nav::AlignmentMethod::moored) o.alignment.coarse_fraction = 0.5;
-  o.max_duration_s = a.max_duration_s;
-  o.output_interval_s = a.output_interval_s;
+  a.o.alignment.coarse_fraction = nav::default_coarse_fraction(a.o.alignment.method);
   if (!a.position.empty()) {
-    if (a.position.size() != 3)
-      throw CLI::ValidationError("--position", "expects LAT_DEG LON_DEG H_M");
-    o.initial_position = Geodetic::from_degrees(a.position[0], a.position[1], a.position[2]);
+    a.o.initial_position = Geodetic::from_degrees(a.position[0], a.position[1], a.position[2]);
   }
-  fmt::print("{}: samples at {} s, {}{}\n", a.imu, log.dt_s,
-             c ? "coefficients " + a.coefficients : std::string("no coefficients (identity)"),
-             ref ? ", reference " + a.reference : std::string());
-  // The trajectory streams into --out as it is computed; it is kept in memory only for the
-  // trajectory plot.
-  o.keep_trajectory = !a.plot.empty() && ref;
+  a.o.keep_trajectory = !a.plot.empty() && ref;
+  fmt::print("{}: samples at {} s, {} coefficient set(s){}\n", a.imu, reader->header().dt_s,
+             sets.size(), ref ? ", reference " + a.reference : std::string());
   std::optional<ReferenceCsvWriter> out;
   if (!a.out.empty()) out.emplace(a.out, a.force, true, true);
-  const nav::TrajectorySink sink = [&](std::size_t, const TrajectoryPoint& p) {
-    if (out) out->write(p);
-  };
-  const nav::NavigateResult r = std::move(
-      nav::navigate_stream(*reader, {c ? &*c : nullptr}, o, ref ? &*ref : nullptr, sink).front());
-  fmt::print("{}\n{}\n", r.alignment.summary(), r.summary());
-  if (out) {
-    out->commit();
-    fmt::print("wrote {}\n", a.out);
-  }
+  report::ProgressReporter progress(stderr, a.progress.options());
+  const judge::LogVerdict v = judge::navigate_sets(
+      *reader, sets, a.o, ref ? &*ref : nullptr, !a.no_prediction,
+      [&](std::size_t, const TrajectoryPoint& p) {
+        if (out) out->write(p);
+      },
+      progress.fraction("navigate"));
+  progress.finish();
+  fmt::print("{}\n{}\n{}", v.runs.front().alignment.summary(), v.runs.front().summary(),
+             report::navigate_sets_text(v, sets));
+  if (out) out->commit();
   if (!a.json.empty()) {
-    nlohmann::ordered_json j = report::navigate_json(r);
+    nlohmann::ordered_json j = report::navigate_sets_json(v, sets);
     j["imu"] = a.imu;
-    j["coefficients"] = a.coefficients;
+    j["coefficients"] = a.coefficients.empty() ? "" : a.coefficients.front();
     j["reference"] = a.reference;
     write_text_file(a.json, j.dump(2) + "\n", a.force);
-    fmt::print("wrote {}\n", a.json);
   }
-  if (!a.plot.empty()) {
-    report::Figure f = report::position_error_figure(
-        {a.coefficients.empty() ? "identity" : a.coefficients}, {&r.errors});
-    report::write_figure(f, stem, a.force);
-    fmt::print("wrote {}.png\n", stem.string());
-    if (ref) {
-      const report::Figure t =
-          report::trajectory_figure({"SINS"}, {&r.trajectory}, &*ref, r.initial_position);
-      const std::filesystem::path ts = stem.string() + "_trajectory";
-      report::write_figure(t, ts, a.force);
-      fmt::print("wrote {}.png\n", ts.string());
-    }
+  if (a.plot.empty()) return;
+  std::vector<std::string> names;
+  std::vector<const nav::PositionErrors*> errors;
+  std::vector<const TrajectoryLog*> tracks;
+  for (std::size_t i = 0; i < v.runs.size(); ++i) {
+    names.push_back(i < sets.size() ? sets[i].name : "identity");
+    errors.push_back(&v.runs[i].errors);
+    tracks.push_back(&v.runs[i].trajectory);
+  }
+  report::write_figure(report::position_error_figure(names, errors), plot.errors, a.force);
+  fmt::print("wrote {}\n", plot.errors.string());
+  if (ref) {
+    report::write_figure(
+        report::trajectory_figure(names, tracks, &*ref, v.runs.front().initial_position),
+        plot.trajectory, a.force);
+    fmt::print("wrote {}\n", plot.trajectory.string());
   }
 }
 
 }  // namespace
 
 void register_navigate(CLI::App& app) {
-  auto args = std::make_shared<NavigateArgs>();
+  auto a = std::make_shared<NavigateArgs>();
   CLI::App* sub = app.add_subcommand(
       "navigate",
-      "Navigate an IMU log (fogcal IMU CSV, PSINS .imu or FRD increments text) with "
-      "a gyro coefficient set and report the positioning errors");
-  sub->add_option("IMU", args->imu, "IMU log")->required()->check(CLI::ExistingFile);
-  sub->add_option("--format", args->format, enum_choices(kImuFormatNames))
-      ->check(CLI::IsMember(enum_names(kImuFormatNames)))
-      ->capture_default_str();
-  sub->add_option("--coefficients", args->coefficients,
-                  "Gyro coefficients JSON (required for raw outputs; for logs in physical units "
-                  "they act on deg/h, identity when omitted)")
+      "Navigate an IMU log with one or several coefficient sets (one reading of the "
+      "log) and report the positioning errors with the linear model's prediction");
+  sub->add_option("IMU", a->imu, "IMU log")->required()->check(CLI::ExistingFile);
+  add_enum(*sub, "--format", a->format, kImuFormatNames, "IMU log format");
+  sub->add_option("--coefficients", a->coefficients,
+                  "Coefficients JSON files, comma-separated (required for raw outputs); a "
+                  "recalibration result also gives its covariance")
+      ->delimiter(',')
       ->check(CLI::ExistingFile);
-  sub->add_option("--align", args->align, "static | coarse | moored | reference")
-      ->check(CLI::IsMember({"static", "coarse", "moored", "reference"}))
+  add_enum(*sub, "--align", a->o.alignment.method, nav::kAlignmentMethodNames, "Alignment");
+  sub->add_option("--align-s", a->o.alignment.align_s, "Alignment window, s")
       ->capture_default_str();
-  sub->add_option("--align-s", args->align_s, "Alignment window, s")->capture_default_str();
-  sub->add_option("--reference", args->reference,
+  sub->add_option("--reference", a->reference,
                   "Reference CSV t_s,lat_deg,lon_deg,h_m[,...] (GNSS/DGPS or truth): errors "
                   "against it; without it, against the start position")
       ->check(CLI::ExistingFile);
-  sub->add_option("--position", args->position,
+  sub->add_option("--position", a->position,
                   "Initial LAT_DEG LON_DEG H_M (default: the log header)")
       ->expected(3);
-  sub->add_option("--max-duration-s", args->max_duration_s, "Stop after this long (0 = whole log)");
-  sub->add_option("--output-interval-s", args->output_interval_s, "Trajectory/error interval")
+  sub->add_option("--max-duration-s", a->o.max_duration_s, "Stop after this long (0 = whole log)");
+  sub->add_option("--output-interval-s", a->o.output_interval_s, "Trajectory/error interval, s")
       ->capture_default_str();
-  sub->add_option("--out", args->out, "Trajectory CSV to write (reference CSV layout)");
-  sub->add_option("--json", args->json, "Summary JSON to write");
-  sub->add_option("--plot", args->plot,
-                  "Error plot PNG (and <stem>_trajectory.png with --reference)");
-  sub->add_flag("--force", args->force, "Overwrite existing outputs");
-  sub->callback([args] { run(*args); });
+  sub->add_flag("--no-prediction", a->no_prediction,
+                "Skip the linear model (12 extra navigations of the first set)");
+  sub->add_option("--out", a->out, "Trajectory CSV to write (one set; reference CSV layout)");
+  sub->add_option("--json", a->json, "Summary JSON to write");
+  sub->add_option("--plot", a->plot,
+                  "Error figure F.png or F.svg (and F_trajectory.png|svg with --reference)");
+  sub->add_flag("--force", a->force, "Overwrite existing outputs");
+  a->progress.add(*sub);
+  sub->callback([a] { run(*a); });
 }
 
 }  // namespace fogcal::cli

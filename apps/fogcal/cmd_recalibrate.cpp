@@ -11,7 +11,7 @@
 #include "commands.hpp"
 #include "fogcal/calib/recalibration.hpp"
 #include "fogcal/core/output_file.hpp"
-#include "fogcal/report/progress_bar.hpp"
+#include "fogcal/report/progress.hpp"
 
 namespace fogcal::cli {
 
@@ -39,10 +39,9 @@ void run(RecalibrateArgs& a, const CLI::App& sub) {
     require_in_range("--lat", a.lat_deg, -90.0, 90.0);
     data.positions.site = Geodetic::from_degrees(a.lat_deg, 0.0);
   }
-  report::ProgressBar bar(a.o.method);
-  const calib::RecalibrationReport r = calib::recalibrate(
-      data, a.o, [&](int done, int total) { std::fputs(bar.update(done, total).c_str(), stderr); });
-  std::fputs(bar.finish().c_str(), stderr);
+  report::ProgressReporter progress(stderr);
+  const calib::RecalibrationReport r = calib::recalibrate(data, a.o, progress.counter(a.o.method));
+  progress.finish();
   const std::string text = r.brief_report();
   fmt::print("{}", text);
   if (!a.json.empty()) write_text_file(a.json, r.to_json().dump(2) + "\n", a.force);

@@ -7,13 +7,27 @@
 #include "cli_options.hpp"
 #include "commands.hpp"
 #include "fogcal/core/error.hpp"
+#include "fogcal/report/build_info.hpp"
+
+namespace {
+std::string g_invocation;
+}
+
+const std::string& fogcal::cli::invocation() {
+  return g_invocation;
+}
 
 int main(int argc, char** argv) {
+  for (int i = 0; i < argc; ++i) {
+    const std::string arg = i == 0 ? std::string("fogcal") : std::string(argv[i]);
+    const bool plain = arg.find_first_of(" \t'\"$") == std::string::npos && !arg.empty();
+    g_invocation += (i ? " " : "") + (plain ? arg : "'" + arg + "'");
+  }
   CLI::App app{
       "fogcal - recalibrate the 12 static error coefficients of a FOG triad from multi-position "
       "static data (MCS-NAFSA, swarms, least squares), and judge them by navigating."};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "fogcal 0.1.0");
+  app.set_version_flag("--version", fogcal::report::version_line());
   CLI::App* simulate =
       app.add_subcommand("simulate", "Simulate static multi-position data or a trajectory");
   simulate->require_subcommand(1);
@@ -24,6 +38,7 @@ int main(int argc, char** argv) {
   fogcal::cli::register_recalibrate(app);
   fogcal::cli::register_mcs(app);
   fogcal::cli::register_navigate(app);
+  fogcal::cli::register_judge(app);
   fogcal::cli::register_reproduce(app);
   fogcal::cli::register_allan(app);
   try {

@@ -14,25 +14,15 @@ namespace fogcal::nav {
 using units::kDeg;
 
 std::string_view to_string(AlignmentMethod m) {
-  switch (m) {
-    case AlignmentMethod::static_coarse:
-      return "coarse";
-    case AlignmentMethod::static_fine:
-      return "static";
-    case AlignmentMethod::moored:
-      return "moored";
-    case AlignmentMethod::reference:
-      return "reference";
-  }
-  return "?";
+  return enum_name(kAlignmentMethodNames, m);
 }
 
 AlignmentMethod alignment_method_from_string(std::string_view s) {
-  if (s == "coarse") return AlignmentMethod::static_coarse;
-  if (s == "static") return AlignmentMethod::static_fine;
-  if (s == "moored") return AlignmentMethod::moored;
-  if (s == "reference") return AlignmentMethod::reference;
-  throw_option_error("align", fmt::format("'{}' is not coarse|static|moored|reference", s));
+  return parse_enum(kAlignmentMethodNames, s, "align");
+}
+
+double default_coarse_fraction(AlignmentMethod m) {
+  return m == AlignmentMethod::moored ? 0.5 : AlignmentOptions{}.coarse_fraction;
 }
 
 void AlignmentOptions::validate() const {

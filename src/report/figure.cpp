@@ -1,17 +1,38 @@
 #include "fogcal/report/figure.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <memory>
 
 #include <fmt/format.h>
 
 #include "fogcal/core/error.hpp"
 #include "fogcal/core/output_file.hpp"
+#include "fogcal/core/quantile.hpp"
 
 namespace fogcal::report {
 
 namespace fs = std::filesystem;
+
+BoxSummary box_summary(std::vector<double> v) {
+  BoxSummary b;
+  if (v.empty()) return b;
+  std::sort(v.begin(), v.end());
+  b.q1 = sorted_quantile(v, 0.25);
+  b.median = sorted_quantile(v, 0.5);
+  b.q3 = sorted_quantile(v, 0.75);
+  const double reach = 1.5 * (b.q3 - b.q1);
+  b.whisker_low = b.q1;
+  b.whisker_high = b.q3;
+  for (double x : v) {
+    if (x >= b.q1 - reach) b.whisker_low = std::min(b.whisker_low, x);
+    if (x <= b.q3 + reach) b.whisker_high = std::max(b.whisker_high, x);
+    if (x < b.q1 - reach || x > b.q3 + reach) b.outliers.push_back(x);
+  }
+  return b;
+}
 
 bool gnuplot_available() {
   return std::system("gnuplot --version > /dev/null 2>&1") == 0;
@@ -54,7 +75,12 @@ struct PanelColumns {
 };
 
 void check_series(const Figure& fig, const Series& s) {
-  if (s.is_band()) {
+  if (s.is_box()) {
+    if (s.boxes.size() != s.x.size()) {
+      throw InputError(fmt::format("figure '{}': box plot '{}' has {} x and {} boxes", fig.title,
+                                   s.name, s.x.size(), s.boxes.size()));
+    }
+  } else if (s.is_band()) {
     if (s.y_low.size() != s.x.size() || s.y_high.size() != s.x.size()) {
       throw InputError(fmt::format("figure '{}': band '{}' has {} x, {} y_low and {} y_high values",
                                    fig.title, s.name, s.x.size(), s.y_low.size(), s.y_high.size()));
@@ -72,6 +98,7 @@ std::string csv_text(const std::vector<const Figure*>& panels, bool prefix,
     const std::vector<double>* values;
   };
   std::vector<Column> cols;
+  std::vector<std::unique_ptr<std::vector<double>>> box_columns;  // owned box statistics
   std::string header;
   for (std::size_t p = 0; p < panels.size(); ++p) {
     const Figure& fig = *panels[p];
@@ -85,7 +112,22 @@ std::string csv_text(const std::vector<const Figure*>& panels, bool prefix,
         cols.push_back({&v});
       };
       add(s.x, "x");
-      if (s.is_band()) {
+      if (s.is_box()) {
+        // whisker_low, q1, median, q3, whisker_high (the candlesticks' order).
+        using Member = double BoxSummary::*;
+        const std::pair<Member, const char*> stats[] = {
+            {&BoxSummary::whisker_low, "whisker_low"},
+            {&BoxSummary::q1, "q1"},
+            {&BoxSummary::median, "median"},
+            {&BoxSummary::q3, "q3"},
+            {&BoxSummary::whisker_high, "whisker_high"}};
+        for (const auto& [member, label] : stats) {
+          auto v = std::make_unique<std::vector<double>>();
+          for (const BoxSummary& b : s.boxes) v->push_back(b.*member);
+          add(*v, label);
+          box_columns.push_back(std::move(v));
+        }
+      } else if (s.is_band()) {
         add(s.y_low, "y_low");
         add(s.y_high, "y_high");
       } else {
@@ -131,9 +173,24 @@ std::string panel_script(const Figure& fig, const PanelColumns& pc, const std::s
     const Label& l = fig.labels[i];
     if (!std::isfinite(l.x) || !std::isfinite(l.y)) continue;
     script += fmt::format(
-        "set label {} {} at {}{:.10g},{}{:.10g} {}{} offset {:.3g},{:.3g} front\n", i + 1,
+        "set label {} {} at {}{:.10g},{}{:.10g} {}{}{} offset {:.3g},{:.3g} front\n", i + 1,
         quote(l.text), l.graph ? "graph " : "", l.x, l.graph ? "graph " : "", l.y, l.align,
-        l.color.empty() ? "" : fmt::format(" tc rgb '{}'", l.color), l.dx_char, l.dy_char);
+        l.color.empty() ? "" : fmt::format(" tc rgb '{}'", l.color),
+        l.font_size > 0.0 ? fmt::format(" font ',{:.3g}'", l.font_size) : "", l.dx_char, l.dy_char);
+  }
+  for (const LineSegment& l : fig.lines) {
+    script += fmt::format(
+        "set arrow from {:.10g},{:.10g} to {:.10g},{:.10g} nohead lw {:.3g} dt {} lc rgb '{}' "
+        "back\n",
+        l.x1, l.y1, l.x2, l.y2, l.width, l.dash > 0 ? l.dash : 1,
+        l.color.empty() ? "#999999" : l.color);
+  }
+  if (!fig.xtics.empty()) {
+    std::string tics;
+    for (const Tic& t : fig.xtics) {
+      tics += fmt::format("{}{} {:.10g}", tics.empty() ? "" : ", ", quote(t.label), t.at);
+    }
+    script += fmt::format("set xtics ({})\nset grid noxtics ytics\n", tics);
   }
   for (const auto& c : fig.extra_commands) script += c + "\n";
   script += "plot ";
@@ -143,6 +200,17 @@ std::string panel_script(const Figure& fig, const PanelColumns& pc, const std::s
     const std::string colour = ser.color.empty() ? "" : fmt::format(" lc rgb '{}'", ser.color);
     const std::string title = ser.in_key ? "title " + quote(ser.name) : std::string("notitle");
     std::string with;
+    if (ser.is_box()) {
+      // Box and whiskers, then the median as a thick flat candlestick.
+      with = fmt::format(
+          "{0}:{2}:{1}:{5}:{4}:({6:.10g}) skip 1 with candlesticks whiskerbars 0.6 lw {7:.3g}{8} "
+          "fs solid 0.2 border{8} {9}, \\\n     {10} using {0}:{3}:{3}:{3}:{3}:({6:.10g}) skip 1 "
+          "with candlesticks lw {11:.3g}{8} fs empty border{8} notitle",
+          c, c + 1, c + 2, c + 3, c + 4, c + 5, ser.box_width, ser.line_width, colour, title,
+          quote(csv_name), 2.0 * ser.line_width);
+      script += fmt::format("{}{} using {}", s ? ", \\\n     " : "", quote(csv_name), with);
+      continue;
+    }
     if (ser.is_band()) {
       with = fmt::format("{}:{}:{} skip 1 with filledcurves fs transparent solid {:.3g} noborder{}",
                          c, c + 1, c + 2, ser.fill_opacity, colour);

@@ -4,7 +4,9 @@
 
 #include <fmt/format.h>
 
+#include "fogcal/calib/prior.hpp"
 #include "fogcal/core/error.hpp"
+#include "fogcal/report/figure_style.hpp"
 
 namespace fogcal::report {
 
@@ -21,18 +23,6 @@ nlohmann::ordered_json obs_object(const ObservableVector& v) {
   for (int i = 0; i < kNumObservable; ++i)
     j[std::string(kObservableNames[static_cast<std::size_t>(i)])] = v[i];
   return j;
-}
-
-// Relative error column: K in ppm, the rest as plain ratios.
-std::string rel_text(int i, double rel) {
-  if (!std::isfinite(rel)) return "-";
-  return i <= Kgz ? fmt::format("{:.4g} ppm", rel * 1e6) : fmt::format("{:.3g}", rel);
-}
-
-std::string unit_suffix(int i) {
-  if (i <= Kgz) return " (bit·h/°)";
-  if (i <= wzo) return " (°/h)";
-  return " (rad)";
 }
 
 }  // namespace
@@ -117,133 +107,309 @@ nlohmann::ordered_json mcs_study_json(const McsStudyResult& r) {
   return j;
 }
 
-std::string table3_markdown(const McsStudyResult& r) {
-  std::string s;
-  s += fmt::format(
-      "# Table 3 - Monte Carlo identification ({} runs, seed {}, indicator {}, phases {})\n\n",
-      r.runs, r.seed, to_string(r.indicator), to_string(r.mode));
-  s += fmt::format(
-      "Scenario: {} positions, {} deg N, {} s dwell, {}. Observability: rank {} of 12, "
-      "condition {:.3g}; Egxy-Egyx, Egxz-Egzx, Egyz-Egzy are unobservable.\n\n",
+DisplayUnit display_unit(int i, const Coefficients& truth) {
+  if (i <= Kgz) return {1e6 / std::abs(truth[i]), "ppm"};
+  if (i <= wzo) return {1.0, "°/h"};
+  return {1e6, "µrad"};
+}
+
+namespace {
+
+// Numbers in tables: 3 significant digits, no exponent for everyday magnitudes.
+std::string num(double v) {
+  if (!std::isfinite(v)) return "—";
+  const double a = std::abs(v);
+  if (a != 0.0 && (a < 1e-3 || a >= 1e5)) return fmt::format("{:.2e}", v);
+  return fmt::format("{:.3g}", v);
+}
+
+std::string held_text(double f) {
+  return f > 0.0 ? fmt::format("**{:.0f} %**", 100.0 * f) : std::string("—");
+}
+
+struct Group {
+  const char* stem;
+  const char* topic;
+  int first, last;
+};
+constexpr Group kGroups[3] = {{"fig1_scale_factors", "Scale factors", Kgx, Kgz},
+                              {"fig2_biases", "Biases", wxo, wzo},
+                              {"fig3_misalignments", "Misalignments", Egxy, Egzy}};
+
+std::string study_line(const McsStudyResult& r) {
+  std::string s = fmt::format(
+      "{} Monte Carlo runs (seed {}), indicator `{}`, phases `{}`, search box `{}`; {} positions "
+      "at {:.1f}° N, {:.0f} s each; sensor: {}. Observability: rank {} of 12 (condition "
+      "{:.3g}); Egxy−Egyx, Egxz−Egzx, Egyz−Egzy are unobservable. ",
+      r.runs, r.seed, to_string(r.indicator), to_string(r.mode), enum_name(kBoxKindNames, r.box),
       r.observability.positions, r.scenario.site.lat_deg(), r.scenario.dwell_s,
       noise_text(r.scenario.noise), r.observability.rank, r.observability.condition_number);
   s += r.truth_mode == TruthMode::preset
            ? "Truth = preset (the paper's set-up): the truth sits at the centre of every search "
-             "box, so a swarm's small spread may be the box's, not the data's.\n\n"
+             "box, so a swarm's small spread may be the box's, not the data's."
            : fmt::format(
-                 "Truth {} the preset (prior ±{} ppm, ±{} deg/h, ±{} arcsec; "
-                 "search box: {}): the truth is not at the centre of the box.\n\n",
+                 "Truth {} the preset (prior ±{} ppm, ±{} °/h, ±{} arcsec): not at the "
+                 "centre of the box.",
                  r.truth_mode == TruthMode::prior ? "drawn from the prior around" : "given, not",
-                 r.prior.scale_factor_ppm, r.prior.bias_dph, r.prior.misalignment_arcsec,
-                 enum_name(kBoxKindNames, r.box));
-  s += "Relative error = |mean - truth| / |truth| (K in ppm, the rest as plain ratios). CRLB: "
-       "Cramer-Rao bound at the truth with the gauge fixed; for the individual misalignments it "
-       "is std(sum)/2 and holds only for gauge-fixed unbiased estimators (a box-limited swarm "
-       "can scatter less in the unobservable direction, not in the sums). The bound is for "
-       "estimators "
-       "that see only the norm; the turntable method also uses the known attitudes and may beat "
-       "it.\n\n";
-  for (const auto& m : r.methods) {
-    s += fmt::format("## {} - {:.0f} evaluations per run, {:.3f} s wall\n\n", m.name,
-                     m.mc.evaluations_per_run, m.mc.wall_s);
-    s += "| coef | truth | preset | mean | rel. error | std | RMSE | CRLB | std/CRLB | held by "
-         "box |\n";
-    s += "|---|---|---|---|---|---|---|---|---|---|\n";
-    for (int i = 0; i < kNumCoefficients; ++i) {
-      const auto u = static_cast<std::size_t>(i);
-      const double held = m.mc.stats.at_bound_fraction[u];
-      s += fmt::format(
-          "| {}{} | {:.10g} | {:.10g} | {:.10g} | {} | {:.4g} | {:.4g} | {:.4g} | {:.3g} | {} |\n",
-          kCoefficientNames[u], unit_suffix(i), r.truth[i], r.preset[i], m.mc.stats.mean[u],
-          rel_text(i, m.mc.stats.relative_error[u]), m.mc.stats.std[u], m.mc.stats.rmse[u],
-          r.crlb.std_coefficients[u], m.mc.stats.std[u] / r.crlb.std_coefficients[u],
-          held > 0.0 ? fmt::format("**{:.0f} %**", 100.0 * held) : std::string("-"));
-    }
-    const ObservableVector q_true = observable_part(r.truth);
-    const ObservableVector q_preset = observable_part(r.preset);
-    for (int i = 6; i < kNumObservable; ++i) {
-      const double rel = q_true[i] != 0.0
-                             ? std::abs(m.observable.mean[i] - q_true[i]) / std::abs(q_true[i])
-                             : std::nan("");
-      s += fmt::format(
-          "| {} (rad) | {:.10g} | {:.10g} | {:.10g} | {} | {:.4g} | {:.4g} | {:.4g} | {:.3g} | |\n",
-          kObservableNames[static_cast<std::size_t>(i)], q_true[i], q_preset[i],
-          m.observable.mean[i], rel_text(i, rel), m.observable.std[i], m.observable.rmse[i],
-          r.crlb.std_observable[i], m.observable.std[i] / r.crlb.std_observable[i]);
-    }
-    s += "\n";
-  }
+                 r.prior.scale_factor_ppm, r.prior.bias_dph, r.prior.misalignment_arcsec);
   return s;
 }
 
-std::vector<std::pair<std::string, Figure>> mcs_figures(const McsStudyResult& r) {
-  std::vector<std::pair<std::string, Figure>> figs;
-  struct Group {
-    const char* stem;
-    const char* title;
-    const char* ylabel;
-    int first, last;
-  };
-  const Group groups[3] = {
-      {"fig1_scale_factors", "Scale factors over the Monte Carlo runs (estimate - truth)",
-       "bit*h/deg", Kgx, Kgz},
-      {"fig2_biases", "Biases over the Monte Carlo runs (estimate - truth)", "deg/h", wxo, wzo},
-      {"fig3_misalignments", "Misalignments over the Monte Carlo runs (estimate - truth)", "rad",
-       Egxy, Egzy}};
-  for (const Group& g : groups) {
-    Figure f;
-    f.title = g.title;
-    f.xlabel = "Monte Carlo run";
-    f.ylabel = g.ylabel;
-    for (const auto& m : r.methods) {
-      for (int i = g.first; i <= g.last; ++i) {
-        Series s;
-        s.name = fmt::format("{} {}", m.name, kCoefficientNames[static_cast<std::size_t>(i)]);
-        s.style = "points";
-        for (std::size_t k = 0; k < m.mc.runs.size(); ++k) {
-          s.x.push_back(static_cast<double>(k + 1));
-          s.y.push_back(m.mc.runs[k].estimate[i] - r.truth[i]);
-        }
-        f.series.push_back(std::move(s));
+}  // namespace
+
+void add_mcs_tables(Document& doc, const McsStudyResult& r, int level) {
+  doc.paragraph(study_line(r));
+  doc.paragraph(
+      "Per coefficient and method: the mean error (mean − truth), the standard deviation over "
+      "the runs, the RMSE against the truth (what a user of one estimate can expect: bias and "
+      "spread together), the Cramér-Rao bound (CRLB) of an unbiased estimator that sees only "
+      "the Earth-rate norm, RMSE/CRLB, and the share of runs held by the search box (within 1 % "
+      "of its edge: that value is the box's, not the data's). The turntable method also uses "
+      "the known attitudes and may beat the bound; a box narrower than the bound can show a "
+      "spread below it, but not a smaller RMSE unless the box is centred on the truth.");
+  for (const Group& g : kGroups) {
+    const DisplayUnit du = display_unit(g.first, r.truth);
+    doc.heading(
+        level, fmt::format("{} ({})", g.topic, du.unit),
+        slug(fmt::format("{} {} {}", g.topic, enum_name(kTruthModeNames, r.truth_mode), r.seed)));
+    Table t;
+    t.header = {"coefficient",
+                "method",
+                fmt::format("mean − truth ({})", du.unit),
+                fmt::format("std ({})", du.unit),
+                fmt::format("RMSE ({})", du.unit),
+                fmt::format("CRLB ({})", du.unit),
+                "RMSE / CRLB",
+                "held by box"};
+    for (int i = g.first; i <= g.last; ++i) {
+      const auto u = static_cast<std::size_t>(i);
+      const double scale = display_unit(i, r.truth).scale;
+      for (const auto& m : r.methods) {
+        const auto& st = m.mc.stats;
+        const double crlb = r.crlb.std_coefficients[u];
+        t.rows.push_back({std::string(kCoefficientNames[u]), m.name,
+                          num((st.mean[u] - r.truth[i]) * scale), num(st.std[u] * scale),
+                          num(st.rmse[u] * scale), num(crlb * scale), num(st.rmse[u] / crlb),
+                          held_text(st.at_bound_fraction[u])});
       }
     }
-    figs.emplace_back(g.stem, std::move(f));
+    if (g.first == Egxy) {
+      // The observable sums, which the data determine (the individual values are gauge).
+      const ObservableVector q_true = observable_part(r.truth);
+      for (int q = 6; q < kNumObservable; ++q) {
+        const double crlb = r.crlb.std_observable[q];
+        for (const auto& m : r.methods) {
+          t.rows.push_back({std::string(kObservableNames[static_cast<std::size_t>(q)]), m.name,
+                            num((m.observable.mean[q] - q_true[q]) * 1e6),
+                            num(m.observable.std[q] * 1e6), num(m.observable.rmse[q] * 1e6),
+                            num(crlb * 1e6), num(m.observable.rmse[q] / crlb), "—"});
+        }
+      }
+    }
+    doc.table(std::move(t));
+  }
+}
+
+std::string table3_markdown(const McsStudyResult& r) {
+  Document doc(
+      fmt::format("Table 3 — Monte Carlo identification ({} runs, seed {})", r.runs, r.seed));
+  add_mcs_tables(doc, r, 2);
+  return doc.markdown();
+}
+
+namespace {
+
+constexpr double kSlotHalf = 0.42;     // half of a method's slot on the x axis
+constexpr double kBoxOffset = 0.17;    // box plot left of the slot centre, strip right of it
+constexpr double kStripSpread = 0.13;  // half-width of the strip's jitter
+constexpr double kGolden = 0.6180339887498949;
+constexpr double kOffScale = 3.0;  // a box edge further than this many data ranges: a label
+
+// A legend entry only: one point left of the x range (clipped, but listed in the key).
+Series key_entry(const std::string& name, const std::string& style, const std::string& color,
+                 double outside_x) {
+  Series s;
+  s.name = name;
+  s.style = style;
+  s.color = color;
+  s.x = {outside_x};
+  s.y = {0.0};
+  return s;
+}
+
+// One coefficient's panel (see the file comment).
+Figure coefficient_panel(const McsStudyResult& r, int i,
+                         const std::array<double, kNumCoefficients>& half_widths) {
+  const auto u = static_cast<std::size_t>(i);
+  const DisplayUnit du = display_unit(i, r.truth);
+  const double crlb = r.crlb.std_coefficients[u] * du.scale;
+  const auto n = static_cast<double>(r.methods.size());
+  Figure f;
+  f.title = std::string(kCoefficientNames[u]);
+  f.ylabel = fmt::format("estimate − truth ({})", du.unit);
+  f.x_min = 1.0 - 2.0 * kSlotHalf;
+  f.x_max = n + 2.0 * kSlotHalf;
+  f.key = "outside bottom center horizontal";
+  f.width_px = 560;
+  f.height_px = 520;
+  double lo = -2.0 * crlb, hi = 2.0 * crlb;
+  for (const auto& m : r.methods) {
+    for (const auto& run : m.mc.runs) {
+      const double e = (run.estimate[i] - r.truth[i]) * du.scale;
+      lo = std::min(lo, e);
+      hi = std::max(hi, e);
+    }
+  }
+  const double range = hi - lo;
+  // Box edges (swarms share the box): drawn when near the data, else named.
+  const double edge_lo = (r.preset[i] - half_widths[u] - r.truth[i]) * du.scale;
+  const double edge_hi = (r.preset[i] + half_widths[u] - r.truth[i]) * du.scale;
+  const bool edges_on_scale = edge_lo > lo - kOffScale * range && edge_hi < hi + kOffScale * range;
+  if (edges_on_scale) {
+    lo = std::min(lo, edge_lo);
+    hi = std::max(hi, edge_hi);
+  }
+  const double pad = 0.08 * (hi - lo);
+  f.y_min = lo - 2.0 * pad;
+  f.y_max = hi + 2.0 * pad;
+
+  Series band;
+  band.name = "Cramér-Rao bound ±1σ";
+  band.x = {f.x_min, f.x_max};
+  band.y_low = {-crlb, -crlb};
+  band.y_high = {crlb, crlb};
+  band.color = "#888888";
+  band.fill_opacity = 0.3;
+  f.series.push_back(band);
+  const double outside = f.x_min - 10.0;
+  f.series.push_back(key_entry("±RMSE", "lines", "#000000", outside));
+  f.series.back().line_width = 2.5;
+  f.series.push_back(key_entry("held by the box (open)", "points", "#000000", outside));
+  f.series.back().point_type = 6;
+  Series edge_key = key_entry("search-box edge", "lines", "#555555", outside);
+  edge_key.dash = 2;
+  f.series.push_back(edge_key);
+
+  for (std::size_t k = 0; k < r.methods.size(); ++k) {
+    const auto& m = r.methods[k];
+    const double slot = static_cast<double>(k + 1);
+    const MethodStyle st = method_style(m.name);
+    f.xtics.push_back({slot, st.short_label});
+    std::vector<double> errs;
+    Series filled, open;
+    filled.name = m.name;
+    filled.style = open.style = "points";
+    filled.point_size = open.point_size = 0.6;
+    filled.in_key = open.in_key = false;
+    apply_style(filled, m.name);
+    apply_style(open, m.name, true);
+    for (std::size_t run = 0; run < m.mc.runs.size(); ++run) {
+      const double e = (m.mc.runs[run].estimate[i] - r.truth[i]) * du.scale;
+      errs.push_back(e);
+      const double jitter = std::fmod((static_cast<double>(run) + 1.0) * kGolden, 1.0) - 0.5;
+      Series& s = m.mc.runs[run].at_bound[u] ? open : filled;
+      s.x.push_back(slot + kBoxOffset + 2.0 * kStripSpread * jitter);
+      s.y.push_back(e);
+    }
+    Series box;
+    box.name = m.name;
+    box.in_key = false;
+    apply_style(box, m.name);
+    box.x = {slot - kBoxOffset};
+    box.boxes = {box_summary(errs)};
+    box.box_width = 0.28;
+    f.series.push_back(box);
+    if (!filled.x.empty()) f.series.push_back(filled);
+    if (!open.x.empty()) f.series.push_back(open);
+    const double rmse = m.mc.stats.rmse[u] * du.scale;
+    for (double y : {-rmse, rmse}) {
+      f.lines.push_back({slot - kSlotHalf, y, slot + kSlotHalf, y, st.color, 0, 2.5});
+    }
+    f.labels.push_back({fmt::format("RMSE {:.2f}×", rmse / crlb), slot, f.y_min + pad, "#000000",
+                        "center", 0.0, 0.0, false, 8.0});
+    const double held = m.mc.stats.at_bound_fraction[u];
+    if (held > 0.0) {
+      f.labels.push_back({fmt::format("held {:.0f} %", 100.0 * held), slot, f.y_max - pad, st.color,
+                          "center", 0.0, 0.0, false, 8.0});
+    }
+    if (find_estimator(m.name).searches_box && edges_on_scale) {
+      for (double y : {edge_lo, edge_hi}) {
+        f.lines.push_back({slot - kSlotHalf, y, slot + kSlotHalf, y, "#555555", 2, 1.5});
+      }
+    }
+  }
+  if (!edges_on_scale) {
+    f.labels.push_back(
+        {fmt::format("search box ±{:.3g} {} (off scale)", half_widths[u] * du.scale, du.unit), 0.02,
+         0.97, "#555555", "left", 0.0, 0.0, true});
+  }
+  return f;
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, FigurePage>> mcs_figures(const McsStudyResult& r,
+                                                            const std::string& suffix,
+                                                            const std::string& study) {
+  std::vector<std::pair<std::string, FigurePage>> figs;
+  const auto half_widths = box_half_widths(r.preset, r.box, r.prior);
+  for (std::size_t g = 0; g < 3; ++g) {
+    const Group& group = kGroups[g];
+    FigurePage page;
+    page.title = fmt::format(
+        "Fig. {}: {} — estimate errors over {} Monte Carlo runs{}; \"RMSE n.nn×\": n.nn times "
+        "the Cramér-Rao bound",
+        g + 1, group.topic, r.runs, study.empty() ? "" : " (" + study + ")");
+    page.columns = 3;
+    for (int i = group.first; i <= group.last; ++i)
+      page.panels.push_back(coefficient_panel(r, i, half_widths));
+    page.width_px = 3 * page.panels.front().width_px;
+    page.height_px =
+        static_cast<int>((page.panels.size() + 2) / 3) * page.panels.front().height_px + 40;
+    figs.emplace_back(group.stem + suffix, std::move(page));
   }
   if (!r.traces.empty()) {
     Figure f;
-    f.title = fmt::format("Indicator ({}) vs iteration, phase 1 (K), current-swarm best",
+    f.title = fmt::format("Fig. 4: indicator ({}) vs iteration, phase 1 (K), current-swarm best",
                           to_string(r.indicator));
     f.xlabel = "iteration";
-    f.ylabel = r.indicator == IndicatorKind::sigma ? "sigma ((deg/h)^2)" : "rms ((deg/h)^2)";
-    f.log_y = false;  // the swarms start at the preset, close to the noise floor
+    f.ylabel = fmt::format("{} ((°/h)²)", to_string(r.indicator));
+    f.key = "top right";
     for (const auto& t : r.traces) {
       Series s;
-      s.name = t.method;
+      s.name = method_style(t.method).label;
       s.style = "linespoints";
+      apply_style(s, t.method);
       for (const auto& e : t.log) {
         s.x.push_back(e.iteration);
         s.y.push_back(e.current_best);
       }
       f.series.push_back(std::move(s));
     }
-    figs.emplace_back("fig4_indicator", std::move(f));
+    FigurePage page;
+    page.panels.push_back(std::move(f));
+    figs.emplace_back("fig4_indicator" + suffix, std::move(page));
   }
   return figs;
 }
 
 std::vector<std::filesystem::path> mcs_figure_paths(const std::filesystem::path& dir,
-                                                    bool with_traces) {
+                                                    bool with_traces, const std::string& suffix) {
   std::vector<std::filesystem::path> p;
-  std::vector<std::string> stems = {"fig1_scale_factors", "fig2_biases", "fig3_misalignments"};
-  if (with_traces) stems.emplace_back("fig4_indicator");
+  std::vector<std::string> stems;
+  for (const Group& g : kGroups) stems.push_back(g.stem + suffix);
+  if (with_traces) stems.push_back("fig4_indicator" + suffix);
   for (const auto& s : stems) {
     for (const char* ext : {".csv", ".gp", ".png"}) p.push_back(dir / (s + ext));
   }
   return p;
 }
 
-void write_mcs_figures(const McsStudyResult& r, const std::filesystem::path& dir, bool force) {
-  for (const auto& [stem, fig] : mcs_figures(r)) write_figure(fig, dir / stem, force);
+void write_mcs_figures(const McsStudyResult& r, const std::filesystem::path& dir, bool force,
+                       const std::string& suffix, const std::string& study) {
+  for (const auto& [stem, page] : mcs_figures(r, suffix, study)) {
+    write_figure(page, dir / (stem + ".png"), force);
+  }
 }
 
 }  // namespace fogcal::report

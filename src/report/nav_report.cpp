@@ -1,5 +1,7 @@
 #include "fogcal/report/nav_report.hpp"
 
+#include <fmt/format.h>
+
 #include "fogcal/geo/units.hpp"
 
 namespace fogcal::report {
@@ -26,6 +28,57 @@ nlohmann::ordered_json navigate_json(const nav::NavigateResult& r) {
   j["error_reference"] = r.error_reference;
   j["wall_s"] = r.wall_s;
   return j;
+}
+
+nlohmann::ordered_json navigate_sets_json(const judge::LogVerdict& v,
+                                          const std::vector<judge::CoefficientSet>& sets) {
+  nlohmann::ordered_json j = navigate_json(v.runs.front());
+  auto arr = nlohmann::ordered_json::array();
+  for (std::size_t i = 0; i < v.runs.size(); ++i) {
+    nlohmann::ordered_json s;
+    s["name"] = i < sets.size() ? sets[i].name : "identity";
+    s["source"] = i < sets.size() ? sets[i].source : "";
+    s["covariance_from"] = i < sets.size() ? sets[i].covariance_from : "";
+    const nlohmann::ordered_json summary = navigate_json(v.runs[i]);
+    for (auto it = summary.begin(); it != summary.end(); ++it) s[it.key()] = *it;
+    if (i < v.predicted.size()) {
+      s["predicted_final_error_m"] = {{"mean", v.predicted[i].mean_m},
+                                      {"std", v.predicted[i].std_m}};
+    }
+    arr.push_back(s);
+  }
+  j["sets"] = arr;
+  if (v.sensitivity) {
+    auto h = nlohmann::ordered_json::object();
+    for (int i = 0; i < kNumCoefficients; ++i) {
+      h[std::string(kCoefficientNames[static_cast<std::size_t>(i)])] = {v.sensitivity->h(0, i),
+                                                                        v.sensitivity->h(1, i)};
+    }
+    j["linear_model"] = {{"note",
+                          "final (North, East) error per unit of each coefficient, "
+                          "measured on this log at the first set by forward differences"},
+                         {"at", v.sensitivity->at},
+                         {"H_m_per_unit", h}};
+  }
+  return j;
+}
+
+std::string navigate_sets_text(const judge::LogVerdict& v,
+                               const std::vector<judge::CoefficientSet>& sets) {
+  std::string s;
+  for (std::size_t i = 0; i < v.runs.size(); ++i) {
+    const nav::PositionErrors& e = v.runs[i].errors;
+    s += fmt::format("  {:<16} final {:.2f} m (N {:+.2f}, E {:+.2f}), max {:.2f} m",
+                     i < sets.size() ? sets[i].name : "identity", e.final_m, e.final_north_m,
+                     e.final_east_m, e.max_m);
+    if (i < v.predicted.size()) {
+      s += fmt::format(
+          "; linear model {:.2f} ± {:.2f} m{}", v.predicted[i].mean_m, v.predicted[i].std_m,
+          i < sets.size() && !sets[i].covariance ? " (no covariance in the file)" : "");
+    }
+    s += "\n";
+  }
+  return s;
 }
 
 }  // namespace fogcal::report

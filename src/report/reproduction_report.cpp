@@ -1,19 +1,22 @@
-// report.md, results.json and the figures of `fogcal reproduce`.
+// report.md, report.html, results.json and the figures of `fogcal reproduce`: one Document
+// (report/document.hpp) built section by section, rendered as Markdown and as HTML.
 #include <cmath>
 #include <filesystem>
+#include <functional>
 
 #include <fmt/format.h>
+#include <tbb/parallel_for.h>
 #include <nlohmann/json.hpp>
 
-#include "fogcal/calib/gauge.hpp"
 #include "fogcal/core/error.hpp"
 #include "fogcal/core/output_file.hpp"
 #include "fogcal/geo/earth.hpp"
 #include "fogcal/geo/units.hpp"
-#include "fogcal/model/fog_model.hpp"
+#include "fogcal/report/build_info.hpp"
+#include "fogcal/report/document.hpp"
 #include "fogcal/report/figure.hpp"
+#include "fogcal/report/judge_report.hpp"
 #include "fogcal/report/mcs_report.hpp"
-#include "fogcal/report/nav_figures.hpp"
 #include "fogcal/report/paper_values.hpp"
 #include "fogcal/report/reproduce.hpp"
 
@@ -23,6 +26,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
+constexpr const char* kStaticFigure = "fig6_static.png";
+constexpr const char* kStaticSetsFigure = "fig6b_static_sets.png";
+constexpr const char* kLakeFigure = "fig7_lake.png";
+constexpr const char* kLakeSetsFigure = "fig7b_lake_sets.png";
+constexpr const char* kDriftedSuffix = "_drifted";
+constexpr double kDaySeconds = 86400.0;
+constexpr double kRateTolerance = 0.01;  // the "< 1 %"
+
 const calib::McsMethodResult* find_method(const calib::McsStudyResult& r, std::string_view name) {
   for (const auto& m : r.methods) {
     if (m.name == name) return &m;
@@ -30,46 +41,476 @@ const calib::McsMethodResult* find_method(const calib::McsStudyResult& r, std::s
   return nullptr;
 }
 
-// Residual rate error (deg/h, ENU) that a coefficient set leaves on a static triad at attitude
-// `att` whose true coefficients are `now`.
-Eigen::Vector3d residual_rate_enu_dph(const Coefficients& used, const Coefficients& now,
-                                      const Attitude& att, double lat_rad) {
-  const Eigen::Matrix3d c_bn = dcm_from_attitude(att);
-  const Eigen::Vector3d w_b = c_bn.transpose() * earth_rate_enu_dph(lat_rad);
-  return c_bn * (compensate(used, fog_output(now, w_b)) - w_b);
+// navigation.md's linear model: a polar-axis rate error of 1 deg/h moves a self-aligned static
+// run by R cos L per radian of Earth-axis rotation: this many nmi per 24 h.
+double polar_nmi_per_dph_per_day(double lat_rad) {
+  return wgs84::kA * std::cos(lat_rad) * units::kDph * kDaySeconds / units::kNauticalMile;
 }
 
-// Linear error model of navigation.md: a self-aligned static run absorbs the east component
-// into heading; the polar-axis component (north cos L + up sin L) drives a position error that
-// grows ~ R * dw_polar * t.
-double polar_component_dph(const Eigen::Vector3d& d_enu, double lat_rad) {
-  const double l = lat_rad;
-  return d_enu.y() * std::cos(l) + d_enu.z() * std::sin(l);
+double ppm_of(double v, double ref) {
+  return 1e6 * v / std::abs(ref);
 }
 
-std::string sci(double v) {
-  return fmt::format("{:.3e}", v);
+std::string g3(double v) {
+  return std::isfinite(v) ? fmt::format("{:.3g}", v) : std::string("—");
+}
+
+double nmi(double m) {
+  return m / units::kNauticalMile;
+}
+
+// "0.62 [0.44, 0.77]" for P(a ends closer than b).
+std::string p_text(const judge::JudgeResult& r, const std::string& a, const std::string& b) {
+  if (const auto* p = r.pair(a, b)) {
+    return fmt::format("{:.2f} [95 %: {:.2f}, {:.2f}]", p->p_a_better, p->ci_low, p->ci_high);
+  }
+  if (const auto* p = r.pair(b, a)) {
+    return fmt::format("{:.2f} [95 %: {:.2f}, {:.2f}]", 1.0 - p->p_a_better, 1.0 - p->ci_high,
+                       1.0 - p->ci_low);
+  }
+  return "—";
+}
+
+std::string quick_flag(const ReproduceResult& r) {
+  return r.options.quick ? " (--quick: fewer runs, no sample-rate check)" : "";
+}
+
+// --- Sections -------------------------------------------------------------------------------
+
+void section_stamp(Document& doc, const ReproduceResult& r) {
+  doc.paragraph(fmt::format(
+      "**{}**; command `{}`; master seed {}; {} Table 3 runs per study, {} navigation "
+      "realisations per experiment; {:.1f} s wall{}.",
+      version_line(), r.options.command_line.empty() ? "fogcal reproduce" : r.options.command_line,
+      r.options.seed, r.table3.runs, r.static24h.runs, r.wall_s, quick_flag(r)));
+  doc.paragraph(
+      "Paper: *A Novel Artificial Fish Swarm Algorithm for Recalibration of Fiber Optic "
+      "Gyroscope Error Parameters*, Sensors 2015, 15(5):10547. Every number below was measured "
+      "by the command above; the paper's printed numbers stand beside ours and are never used as "
+      "targets. Names follow the paper: *conventional* is the turntable calibration; the stale "
+      "presets of the last calibration are a set of their own.");
+}
+
+void section_summary(Document& doc, const ReproduceResult& r) {
+  doc.heading(2, "Summary");
+  std::vector<std::string> items;
+  const calib::McsStudyResult& d = r.table3_drifted;
+  const auto* lm = find_method(d, "lm");
+  const auto* nafsa = find_method(d, "nafsa");
+  if (lm != nullptr && nafsa != nullptr) {
+    items.push_back(fmt::format(
+        "**Least squares reaches the Cramér-Rao bound; the swarms do not.** With a drifted truth "
+        "(the box not centred on it), LM's RMSE is {:.2f}, {:.2f} and {:.2f} times the bound for "
+        "Kgx, wxo and Egxy+Egyx; NAFSA's {:.2f}, {:.2f} and {:.2f} (Figs. 1-3 drifted, [tables]"
+        "(#monte-carlo-identification-drifted-truth)).",
+        lm->mc.stats.rmse[Kgx] / d.crlb.std_coefficients[Kgx],
+        lm->mc.stats.rmse[wxo] / d.crlb.std_coefficients[wxo],
+        lm->observable.rmse[6] / d.crlb.std_observable[6],
+        nafsa->mc.stats.rmse[Kgx] / d.crlb.std_coefficients[Kgx],
+        nafsa->mc.stats.rmse[wxo] / d.crlb.std_coefficients[wxo],
+        nafsa->observable.rmse[6] / d.crlb.std_observable[6]));
+  }
+  if (const auto* n = find_method(r.table3, "nafsa")) {
+    int held = 0;
+    for (double f : n->mc.stats.at_bound_fraction) held += f > 0.5 ? 1 : 0;
+    items.push_back(fmt::format(
+        "**In the paper's set-up the swarms are held by their boxes.** With the truth at the "
+        "centre of the paper's Table 1 box, NAFSA ends within 1 % of a box edge in more than "
+        "half of the runs for {} of the 12 coefficients (wzo: {:.0f} % of the runs); its spread "
+        "there is the box's (open markers in Figs. 1-3).",
+        held, 100.0 * n->mc.stats.at_bound_fraction[wzo]));
+  }
+  const double k_paper_ppm = ppm_of(paper::kTable3Std[Kgx], r.preset[Kgx]);
+  const double k_crlb_ppm = ppm_of(r.table3.crlb.std_coefficients[Kgx], r.table3.truth[Kgx]);
+  items.push_back(fmt::format(
+      "**The paper's scale-factor spread is below what its data allow.** Its Kgx spread of "
+      "{:.0f} ppm is {:.1f} times smaller than the Cramér-Rao bound ({:.0f} ppm) of Earth-rate "
+      "data from its own sensor (24 × {:.0f} s).",
+      k_paper_ppm, k_crlb_ppm / k_paper_ppm, k_crlb_ppm, r.table3.scenario.dwell_s));
+  items.push_back(fmt::format(
+      "**Only {} combinations are observable**: the Earth-rate norm cannot see a rotation of "
+      "the triad, so the three antisymmetric misalignment differences are not determined.",
+      r.table3.observability.rank));
+  const judge::JudgeResult& s = r.static24h;
+  if (const auto* truth = s.find("truth")) {
+    items.push_back(fmt::format(
+        "**One 24 h run cannot decide which set navigates better.** With the exact "
+        "coefficients the 24 h static error ranges over {:.2f}-{:.2f} nmi (5-95 % of {} noise "
+        "realisations) — the noise floor of the flicker bias instability. Over the realisations "
+        "P(NAFSA ends closer than conventional) = {}, P(NAFSA closer than the stale preset) = {} "
+        "([Table 5](#table-5-24-h-static-navigation)).",
+        nmi(truth->final_error_m.p5), nmi(truth->final_error_m.p95), s.runs,
+        p_text(s, "NAFSA", "conventional"), p_text(s, "NAFSA", "stale preset")));
+  }
+  const judge::JudgeResult& l = r.lake;
+  if (const auto* truth = l.find("truth")) {
+    items.push_back(fmt::format(
+        "**The lake run**: with the exact coefficients the end-point error is {:.0f} m median "
+        "({:.0f}-{:.0f} m); P(NAFSA ends closer than conventional) = {} "
+        "([Table 6](#table-6-lake-run-against-dgps)).",
+        truth->final_error_m.p50, truth->final_error_m.p5, truth->final_error_m.p95,
+        p_text(l, "NAFSA", "conventional")));
+  }
+  doc.list(items);
+}
+
+void section_scenario(Document& doc, const ReproduceResult& r) {
+  const calib::McsStudyResult& t3 = r.table3;
+  doc.heading(2, "Scenario");
+  doc.paragraph(fmt::format(
+      "{} static positions (cube: 6 faces up × 4 headings) at {:.1f}° N, {:.0f} s each; sensor of "
+      "the paper's Table 4: {}. Study 1 (the paper's set-up): truth = the preset column of Table "
+      "3, the paper's Table 1 search box and sigma indicator. Study 2: the same with the truth "
+      "drawn from the prior, so that it is not at the centre of the box.",
+      t3.observability.positions, t3.scenario.site.lat_deg(), t3.scenario.dwell_s,
+      noise_text(t3.scenario.noise)));
+}
+
+void section_table3_paper(Document& doc, const ReproduceResult& r) {
+  const calib::McsStudyResult& t3 = r.table3;
+  doc.heading(2, "Table 3 beside the paper");
+  doc.paragraph(fmt::format(
+      "The paper's MCS-NAFSA means and standard deviations over {} runs beside fogcal's NAFSA "
+      "and LM in the paper's set-up (truth = preset), each coefficient in its own unit.",
+      paper::kTable3Runs));
+  const auto* nafsa = find_method(t3, "nafsa");
+  const auto* lm = find_method(t3, "lm");
+  Table t;
+  t.header = {"coefficient",      "unit",           "preset = truth",
+              "paper mean",       "paper std",      "fogcal NAFSA mean",
+              "fogcal NAFSA std", "fogcal LM RMSE", "CRLB"};
+  for (int i = 0; i < kNumCoefficients; ++i) {
+    const auto u = static_cast<std::size_t>(i);
+    t.rows.push_back(
+        {std::string(kCoefficientNames[u]), i <= Kgz ? "bit·h/°" : std::string(coefficient_unit(i)),
+         fmt::format("{:.10g}", t3.truth[i]), fmt::format("{:.10g}", paper::kTable3Mean[u]),
+         g3(paper::kTable3Std[u]), nafsa ? fmt::format("{:.10g}", nafsa->mc.stats.mean[u]) : "—",
+         nafsa ? g3(nafsa->mc.stats.std[u]) : "—", lm ? g3(lm->mc.stats.rmse[u]) : "—",
+         g3(t3.crlb.std_coefficients[u])});
+  }
+  doc.table(std::move(t));
+}
+
+void section_study(Document& doc, const calib::McsStudyResult& study, const std::string& title,
+                   const std::string& suffix) {
+  doc.heading(2, title);
+  add_mcs_tables(doc, study, 3);
+  const char* captions[3] = {"scale factors", "biases", "misalignments"};
+  const char* stems[3] = {"fig1_scale_factors", "fig2_biases", "fig3_misalignments"};
+  for (int g = 0; g < 3; ++g) {
+    doc.figure(
+        std::string(stems[g]) + suffix + ".png",
+        fmt::format("Fig. {} ({}): {} estimate errors. Box plot (quartiles, whiskers 1.5 IQR) "
+                    "and the runs beside it per method; grey: Cramér-Rao bound ±1σ; short "
+                    "lines: ±RMSE; dashed: search-box edges; open markers: runs held by the "
+                    "box.",
+                    g + 1, title, captions[g]));
+  }
+}
+
+void section_observability(Document& doc, const ReproduceResult& r) {
+  const calib::McsStudyResult& t3 = r.table3;
+  doc.heading(2, "What the Earth-rate norm can observe");
+  doc.paragraph(fmt::format(
+      "The norm depends on A = K·E only through A·Aᵀ, so a rotation of the triad is invisible: "
+      "the Jacobian of the residuals over the 12 coefficients has rank {} on this attitude set "
+      "(condition number of the observable part {:.3g}). The 3 antisymmetric misalignment "
+      "differences Egij−Egji are not determined; every method here holds them at the preset, "
+      "so their \"estimates\" in the paper's Table 3 reflect the preset and the search box.",
+      t3.observability.rank, t3.observability.condition_number));
+}
+
+void section_figure4(Document& doc, const ReproduceResult& r) {
+  const calib::McsStudyResult& t3 = r.table3;
+  doc.heading(2, "Figure 4 — indicator vs iteration identifying K");
+  doc.figure("fig4_indicator.png",
+             "Fig. 4: phase-1 indicator of the current swarm's best vs iteration, realisation 0.");
+  std::vector<std::string> items;
+  for (const auto& tr : t3.traces) {
+    if (tr.log.empty()) continue;
+    items.push_back(fmt::format(
+        "{}: current-swarm best {:.4g} (°/h)² after initialisation, {:.4g} at the end, best ever "
+        "{:.4g} ({} evaluations).",
+        tr.method, tr.log.front().current_best, tr.log.back().current_best, tr.log.back().best_ever,
+        tr.log.back().evaluations));
+  }
+  if (!items.empty()) doc.list(items);
+  doc.paragraph(fmt::format(
+      "The paper quotes SAFSA settling at {} (°/h)². Our indicator floor is set by the sensor "
+      "noise the paper states (Table 4): with position means scattering by a few 0.001 °/h, "
+      "d_k = |w|² − w_ie² scatters by ≈ 2·w_ie·δw ≈ 0.1 (°/h)², so no optimiser can reach the "
+      "paper's stopping rule sigma < 1e-8 on such data.",
+      paper::kFigure4SafsaFinal));
+}
+
+void section_sets(Document& doc, const ReproduceResult& r) {
+  doc.heading(2, "Coefficient sets judged by navigation");
+  doc.paragraph(
+      "The triad's coefficients drifted from the turntable presets (\"now\" = presets + scale "
+      "+25/−15/+35 ppm, biases +0.004/−0.003/+0.002 °/h, misalignments ~1e-5). One fresh "
+      "simulated 24-position data set of the drifted triad is calibrated by the conventional "
+      "turntable method (it knows the attitudes) and recalibrated by OAFSA, NAFSA and LM; the "
+      "stale presets are kept as they were; *truth* navigates with the exact now values. Each "
+      "set's uncertainty (propagated by the linear model below) is its method's error "
+      "covariance over the drifted-truth study.");
+  Table t;
+  t.header = {"set",
+              "how",
+              "K error vs now (ppm)",
+              "bias error vs now (°/h)",
+              "rms indicator ((°/h)²)",
+              "uncertainty"};
+  for (const auto& s : r.sets) {
+    const Coefficients& c = s.set.coefficients.gyro;
+    std::string k, b;
+    for (int i = 0; i < 3; ++i) {
+      k += fmt::format("{}{:+.1f}", i ? " / " : "",
+                       ppm_of(c[Kgx + i] - r.now[Kgx + i], r.now[Kgx + i]));
+      b += fmt::format("{}{:+.4f}", i ? " / " : "", c[wxo + i] - r.now[wxo + i]);
+    }
+    t.rows.push_back(
+        {s.set.name, s.how, k, b, g3(s.indicator_rms),
+         s.set.covariance ? "method's Monte Carlo error covariance" : "none (a fixed set)"});
+  }
+  doc.table(std::move(t));
+}
+
+// The judge's table with the paper's column for each set it has.
+Table with_paper_column(Table t, const std::string& header,
+                        const std::function<std::string(const paper::NavigationRow&)>& value) {
+  t.header.push_back(header);
+  for (auto& row : t.rows) {
+    const paper::NavigationRow* p = paper::navigation_row(row.front());
+    row.push_back(p != nullptr ? value(*p) : "—");
+  }
+  return t;
+}
+
+void section_table5(Document& doc, const ReproduceResult& r) {
+  const judge::JudgeResult& s = r.static24h;
+  doc.heading(2, "Table 5 — 24 h static navigation", "table-5-24-h-static-navigation");
+  doc.paragraph(fmt::format(
+      "`fogcal judge` on the static bench: {} noise realisations of {:.1f} h navigation at {:.0f} "
+      "Hz after a {:.0f} s {} alignment, every realisation navigated with every set; errors "
+      "against the start position. The linear model (nav/error_sensitivity.hpp) predicts the "
+      "coefficients' part alone from each set's coefficient error and propagates its "
+      "covariance; the noise-free column navigates the same trajectory simulated without "
+      "sensor noise.",
+      s.runs, s.duration_s / units::kHour, s.rate_hz, judge::kAlignS, s.alignment));
+  doc.table(with_paper_column(judge_table(s), "paper (nmi)", [](const paper::NavigationRow& p) {
+    return fmt::format("{:.4f}", p.table5_nmi);
+  }));
+  doc.paragraph(
+      "How often each set ends closer to the start than each other, over the same "
+      "realisations (paired), with the 95 % Wilson interval:");
+  doc.table(judge_pairwise_table(s));
+  doc.figure(kStaticFigure,
+             "Fig. 6: static positioning error per coefficient set: the median over the noise "
+             "realisations (horizontal, North, East) in front of the truth's 5-95 % band (the "
+             "noise floor), and the final errors per set (box plot and realisations; dashed: the "
+             "linear model's prediction from the coefficients alone).");
+  doc.figure(kStaticSetsFigure,
+             "Fig. 6b: each set's own 5-95 % band and median of the horizontal error, the truth's "
+             "median dashed; one scale.");
+  const double per_day = polar_nmi_per_dph_per_day(s.origin.lat_rad);
+  doc.paragraph(fmt::format(
+      "Scale of the linear model (navigation.md): a polar-axis rate error of 1 °/h moves a "
+      "self-aligned static run by R·cos L·t = {:.0f} nmi per 24 h at {:.1f}° N; the bias "
+      "instability {:.3g} °/h alone is then {:.1f} nmi per day, and it does not average out.",
+      per_day, s.origin.lat_deg(), r.table3.scenario.noise.bias_instability_dph(),
+      per_day * r.table3.scenario.noise.bias_instability_dph()));
+}
+
+void section_rate_check(Document& doc, const ReproduceResult& r) {
+  const RateCheck& c = r.rate_check;
+  doc.heading(2, "Sample rate of the static Monte Carlo");
+  if (!c.done) {
+    doc.paragraph(fmt::format(
+        "The static Monte Carlo ran at {:.0f} Hz; the check against the bench's own rate was "
+        "skipped (--quick).",
+        r.static24h.rate_hz));
+    return;
+  }
+  doc.paragraph(fmt::format(
+      "The static Monte Carlo runs at {:.0f} Hz instead of the bench's {:.0f} Hz (10 times less "
+      "work). On a static bench the rate only changes the integration of constant rates; the "
+      "noise-free 24 h errors of every set at both rates differ by at most {:.3f} % ({:.1f} m), "
+      "{} the 1 % allowed ({:.1f} s for the check).",
+      c.reduced_rate_hz, c.full_rate_hz, 100.0 * c.max_relative, c.max_absolute_m,
+      c.max_relative < kRateTolerance ? "within" : "NOT within", c.wall_s));
+  Table t;
+  t.header = {"set", fmt::format("noise-free error at {:.0f} Hz (nmi)", c.full_rate_hz),
+              fmt::format("at {:.0f} Hz (nmi)", c.reduced_rate_hz), "difference (%)"};
+  for (std::size_t i = 0; i < c.sets.size(); ++i) {
+    t.rows.push_back(
+        {c.sets[i], fmt::format("{:.4f}", nmi(c.full_m[i])),
+         fmt::format("{:.4f}", nmi(c.reduced_m[i])),
+         fmt::format("{:+.3f}", 100.0 * (c.reduced_m[i] - c.full_m[i]) / c.full_m[i])});
+  }
+  doc.table(std::move(t));
+}
+
+void section_table6(Document& doc, const ReproduceResult& r) {
+  const judge::JudgeResult& l = r.lake;
+  doc.heading(2, "Table 6 — lake run against DGPS", "table-6-lake-run-against-dgps");
+  doc.paragraph(fmt::format(
+      "`fogcal judge` on the lake run: {} noise realisations of {:.2f} h at {:.0f} Hz after a "
+      "{:.0f} s moored alignment; errors against each realisation's simulated DGPS (1 Hz, "
+      "0.5 m). The noisy runs include the accelerometer errors of a navigation-grade triad "
+      "(biases 20-40 µg, 10 µg/√Hz), common to every set.",
+      l.runs, l.duration_s / units::kHour, l.rate_hz, judge::kAlignS));
+  doc.table(judge_table(l));
+  doc.table(with_paper_column(
+      judge_north_east_table(l), "paper North / East (m)", [](const paper::NavigationRow& p) {
+        return fmt::format("{:.4f} / {:.4f}", p.table6_north_m, p.table6_east_m);
+      }));
+  doc.table(judge_pairwise_table(l));
+  doc.figure(kLakeFigure,
+             "Fig. 7: lake run. The DGPS track (the position truth), the horizontal error against "
+             "the distance travelled, North and East errors against time (median per coefficient "
+             "set in front of the truth's 5-95 % band), the final and maximum errors per set.");
+  doc.figure(kLakeSetsFigure,
+             "Fig. 7b: each set's own 5-95 % band and median of the horizontal error against the "
+             "distance travelled, the truth's median dashed; one scale.");
+}
+
+void section_differences(Document& doc, const ReproduceResult& r) {
+  const calib::McsStudyResult& t3 = r.table3;
+  doc.heading(2, "Where fogcal differs from the paper, and why");
+  std::vector<std::string> items;
+  const double k_paper_ppm = ppm_of(paper::kTable3Std[Kgx], r.preset[Kgx]);
+  const double k_crlb_ppm = ppm_of(t3.crlb.std_coefficients[Kgx], t3.truth[Kgx]);
+  const auto* lm = find_method(t3, "lm");
+  items.push_back(fmt::format(
+      "**Scale-factor and bias precision from Earth rate alone.** The paper reports a K spread "
+      "of {:.4g} bit·h/° ({:.0f} ppm) together with a bias spread of {:.4g} °/h. For its own "
+      "sensor and a 24 × {:.0f} s schedule the Cramér-Rao bound is {:.3g} bit·h/° ({:.0f} ppm) "
+      "for Kgx and {:.3g} °/h for wxo: the Earth rate (15 °/h) is a small lever on a scale "
+      "factor, so a {:.0f} ppm spread needs {:.1f}x less noise than the stated sensor has{}.",
+      paper::kTable3Std[Kgx], k_paper_ppm, paper::kTable3Std[wxo], t3.scenario.dwell_s,
+      t3.crlb.std_coefficients[Kgx], k_crlb_ppm, t3.crlb.std_coefficients[wxo], k_paper_ppm,
+      k_crlb_ppm / k_paper_ppm,
+      lm ? fmt::format(" (LM measures an RMSE of {:.3g} bit·h/°)", lm->mc.stats.rmse[Kgx]) : ""));
+  if (const auto* nafsa = find_method(t3, "nafsa")) {
+    items.push_back(fmt::format(
+        "**The swarms' answer is bounded by the search box, not by the data.** In the paper's "
+        "set-up the box (preset ± Visual0) is centred on the truth because the preset equals the "
+        "truth; with CF ~ U(0,1) Visual shrinks by ≈ e per iteration, so the fish stop moving "
+        "after a few iterations (Fig. 4). Where the box is narrower than the bound (wzo ± 1e-4 "
+        "°/h: NAFSA held in {:.0f} % of the runs) the swarms return the box, which in this "
+        "set-up is the answer; with a drifted truth the same boxes cost them (RMSE/CRLB in the "
+        "drifted tables).",
+        100.0 * nafsa->mc.stats.at_bound_fraction[wzo]));
+  }
+  const double agree_ppm = 1e6 * std::abs(paper::kTable3Mean[Kgx] / t3.truth[Kgx] - 1.0);
+  const double se_ppm = k_paper_ppm / std::sqrt(static_cast<double>(paper::kTable3Runs));
+  items.push_back(fmt::format(
+      "**A mean that agrees to {:.4f} ppm cannot be established by {} runs of {:.0f} ppm "
+      "spread**: the standard error of the paper's Kgx mean is {:.2f} ppm, {:.0f}x the agreement "
+      "it reports.",
+      agree_ppm, paper::kTable3Runs, k_paper_ppm, se_ppm, se_ppm / agree_ppm));
+  items.push_back(
+      "**The sigma indicator (eq. 14) ignores a common offset of the d_k**: scaling every K by λ "
+      "and the biases by 1/λ divides sigma by λ², so its minimum runs to the box edge; fogcal "
+      "offers `--indicator rms` (default for real recalibration) and LM on r_k = |w_hat| − w_ie.");
+  items.push_back(
+      "**Six misalignments from the norm**: only the 3 symmetric sums Egij+Egji are observable; "
+      "the paper's six separate values and spreads are not determined by its data.");
+  items.push_back(
+      "**Recalibrating from the 24 h static navigation log** (paper §5.1.1) is impossible: the "
+      "log has one attitude, i.e. one norm equation for 9 unknowns. fogcal recalibrates from a "
+      "separate multi-position set and refuses single-attitude data.");
+  const judge::JudgeResult& s = r.static24h;
+  const double per_day = polar_nmi_per_dph_per_day(s.origin.lat_rad);
+  const auto* conv = paper::navigation_row("conventional");
+  const auto* pn = paper::navigation_row("NAFSA");
+  const double paper_gain = conv->table5_nmi - pn->table5_nmi;
+  const double bias_instability = t3.scenario.noise.bias_instability_dph();
+  if (const auto* truth = s.find("truth")) {
+    items.push_back(fmt::format(
+        "**Table 5 differences.** The paper's NAFSA gain of {:.2f} nmi in 24 h corresponds to "
+        "≈ {:.5f} °/h of polar-axis rate by the linear model, {:.0f}x below the sensor's bias "
+        "instability ({:.3g} °/h). fogcal's exact coefficients end at {:.2f} ± {:.2f} nmi "
+        "(mean ± std over {} realisations): the paper's single-run differences are inside the "
+        "noise floor.",
+        paper_gain, paper_gain / per_day, bias_instability / (paper_gain / per_day),
+        bias_instability, nmi(truth->final_error_m.mean), nmi(truth->final_error_m.std), s.runs));
+  }
+  if (const auto* lm_set = s.find("LM")) {
+    const double k_err = ppm_of(lm_set->coefficients.gyro[Kgx] - r.now[Kgx], r.now[Kgx]);
+    items.push_back(fmt::format(
+        "**Recalibration from Earth rate cannot correct a tens-of-ppm scale-factor drift.** The "
+        "scale-factor bound is ~{:.0f} ppm, larger than the drift it should correct: LM, which "
+        "reaches the bound, lands {:+.0f} ppm from the true Kgx. The recalibrated sets improve "
+        "the biases but not K; the paper's {:.0f} ppm spread is what would make its navigation "
+        "gains possible.",
+        k_crlb_ppm, k_err, k_paper_ppm));
+  }
+  if (const auto* truth = r.lake.find("truth")) {
+    items.push_back(fmt::format(
+        "**Table 6**: end-point errors after {:.1f} h are {:.0f} m (median) even with the exact "
+        "coefficients: free-inertial errors of a {:.3g} °/h triad with 20-40 µg accelerometers "
+        "after a moored alignment. The paper's 5-20 m end-point errors are far below what this "
+        "sensor class delivers unaided; it does not say whether its SINS was damped or aided, "
+        "so we report the free-inertial figure.",
+        r.lake.duration_s / units::kHour, truth->final_error_m.p50, bias_instability));
+  }
+  doc.list(items, true);
+}
+
+void section_timing(Document& doc, const ReproduceResult& r) {
+  doc.heading(2, "Run time");
+  Table t;
+  t.header = {"stage", "wall (s)"};
+  for (const auto& [stage, s] : r.stage_wall_s) t.rows.push_back({stage, fmt::format("{:.1f}", s)});
+  t.rows.push_back({"total", fmt::format("{:.1f}", r.wall_s)});
+  doc.table(std::move(t));
+}
+
+Document reproduction_document(const ReproduceResult& r) {
+  Document doc("fogcal reproduction of the MCS-NAFSA FOG recalibration study");
+  section_stamp(doc, r);
+  section_summary(doc, r);
+  section_scenario(doc, r);
+  section_table3_paper(doc, r);
+  section_study(doc, r.table3, "Monte Carlo identification, paper set-up", "");
+  section_study(doc, r.table3_drifted, "Monte Carlo identification, drifted truth", kDriftedSuffix);
+  section_observability(doc, r);
+  section_figure4(doc, r);
+  section_sets(doc, r);
+  section_table5(doc, r);
+  section_rate_check(doc, r);
+  section_table6(doc, r);
+  section_differences(doc, r);
+  section_timing(doc, r);
+  return doc;
 }
 
 }  // namespace
 
 std::vector<fs::path> reproduction_outputs(const fs::path& dir) {
   std::vector<fs::path> out = mcs_figure_paths(dir, true);
-  for (const char* stem : {"fig6_static_error", "fig7_lake_trajectories"}) {
-    for (const char* ext : {".csv", ".gp", ".png"}) out.push_back(dir / (std::string(stem) + ext));
+  for (const auto& p : mcs_figure_paths(dir, false, kDriftedSuffix)) out.push_back(p);
+  for (const char* png : {kStaticFigure, kStaticSetsFigure, kLakeFigure, kLakeSetsFigure}) {
+    const FigureFiles f = figure_files(dir / png);
+    out.insert(out.end(), {f.image, f.csv, f.script});
   }
-  out.push_back(dir / "results.json");
-  out.push_back(dir / "report.md");
+  for (const char* name : {"results.json", "report.md", "report.html"}) out.push_back(dir / name);
   return out;
 }
 
 nlohmann::ordered_json reproduction_json(const ReproduceResult& r) {
   nlohmann::ordered_json j;
+  j["fogcal_version"] = std::string(fogcal_version());
+  j["git_commit"] = std::string(git_commit());
+  j["command_line"] = r.options.command_line;
   j["seed"] = r.options.seed;
   j["runs"] = r.table3.runs;
+  j["nav_runs"] = r.static24h.runs;
   j["quick"] = r.options.quick;
   j["wall_s"] = r.wall_s;
   j["table3"] = mcs_study_json(r.table3);
+  j["table3_drifted"] = mcs_study_json(r.table3_drifted);
   auto f4 = nlohmann::ordered_json::object();
   for (const auto& t : r.table3.traces) {
     auto rows = nlohmann::ordered_json::array();
@@ -84,370 +525,67 @@ nlohmann::ordered_json reproduction_json(const ReproduceResult& r) {
   j["figure4"] = {{"indicator", std::string(to_string(r.table3.indicator))},
                   {"paper_safsa_final", paper::kFigure4SafsaFinal},
                   {"traces", f4}};
-  auto coeffs = [](const Coefficients& c) {
-    nlohmann::ordered_json o;
-    for (int i = 0; i < kNumCoefficients; ++i)
-      o[std::string(kCoefficientNames[static_cast<std::size_t>(i)])] = c[i];
-    return o;
-  };
-  j["preset"] = coeffs(r.preset);
-  j["now"] = coeffs(r.now);
+  j["preset"] = r.preset;
+  j["now"] = r.now;
   auto sets = nlohmann::ordered_json::array();
   for (const auto& s : r.sets) {
-    sets.push_back({{"name", s.name},
+    sets.push_back({{"name", s.set.name},
                     {"how", s.how},
-                    {"parameters", coeffs(s.coefficients)},
+                    {"parameters", s.set.coefficients.gyro},
+                    {"covariance_from", s.set.covariance_from},
                     {"indicator_rms", s.indicator_rms},
                     {"evaluations", s.evaluations}});
   }
   j["coefficient_sets"] = sets;
-  auto t5 = nlohmann::ordered_json::object();
-  t5["duration_s"] = r.static24h.duration_s;
-  t5["rate_hz"] = r.static24h.rate_hz;
-  t5["wall_s"] = r.static24h.wall_s;
-  auto t5rows = nlohmann::ordered_json::array();
-  const double lat = r.static24h.site.lat_rad;
-  for (std::size_t i = 0; i < r.sets.size(); ++i) {
-    const auto& n = r.static24h.runs[i];
-    const double polar = polar_component_dph(
-        residual_rate_enu_dph(r.sets[i].coefficients, r.now, r.static24h.attitude, lat), lat);
-    nlohmann::ordered_json row = {
-        {"method", r.sets[i].name},
-        {"final_position_error_nmi", n.errors.final_m / units::kNauticalMile},
-        {"max_position_error_nmi", n.errors.max_m / units::kNauticalMile},
-        {"noise_free_final_position_error_nmi",
-         r.static24h.runs_noise_free[i].errors.final_m / units::kNauticalMile},
-        {"residual_polar_rate_dph", polar},
-        {"alignment_yaw_deg", n.alignment.attitude.yaw_deg}};
-    if (i < 3) row["paper_nmi"] = paper::kTable5Nmi[i];
-    t5rows.push_back(row);
-  }
-  t5["rows"] = t5rows;
-  j["table5"] = t5;
-  auto t6 = nlohmann::ordered_json::object();
-  t6["duration_s"] = r.lake.duration_s;
-  t6["rate_hz"] = r.lake.rate_hz;
-  t6["wall_s"] = r.lake.wall_s;
-  auto t6rows = nlohmann::ordered_json::array();
-  for (std::size_t i = 0; i < r.sets.size(); ++i) {
-    const auto& n = r.lake.runs[i];
-    nlohmann::ordered_json row = {
-        {"method", r.sets[i].name},
-        {"final_north_error_m", n.errors.final_north_m},
-        {"final_east_error_m", n.errors.final_east_m},
-        {"final_position_error_m", n.errors.final_m},
-        {"max_position_error_m", n.errors.max_m},
-        {"noise_free_final_north_error_m", r.lake.runs_noise_free[i].errors.final_north_m},
-        {"noise_free_final_east_error_m", r.lake.runs_noise_free[i].errors.final_east_m}};
-    if (i < 3) {
-      row["paper_north_m"] = paper::kTable6North[i];
-      row["paper_east_m"] = paper::kTable6East[i];
+  auto table = [](const judge::JudgeResult& v, bool table5) {
+    nlohmann::ordered_json t = judge_json(v);
+    auto rows = nlohmann::ordered_json::array();
+    for (const auto& s : v.sets) {
+      nlohmann::ordered_json row = {
+          {"method", s.name},
+          {"final_position_error_nmi", s.final_error_m.mean / units::kNauticalMile},
+          {"final_position_error_m", s.final_error_m.mean},
+          {"final_north_error_m", s.final_north.mean},
+          {"final_east_error_m", s.final_east.mean}};
+      if (const auto* p = paper::navigation_row(s.name)) {
+        if (table5) {
+          row["paper_nmi"] = p->table5_nmi;
+        } else {
+          row["paper_north_m"] = p->table6_north_m;
+          row["paper_east_m"] = p->table6_east_m;
+        }
+      }
+      rows.push_back(row);
     }
-    t6rows.push_back(row);
-  }
-  t6["rows"] = t6rows;
-  j["table6"] = t6;
-  j["scenario"] = {
-      {"lat_deg", r.table3.scenario.site.lat_deg()},
-      {"dwell_s", r.table3.scenario.dwell_s},
-      {"positions", r.table3.scenario.attitudes.empty() ? 24 : r.table3.scenario.attitudes.size()},
-      {"noise", noise_json(r.table3.scenario.noise)}};
-  j["table3_drifted"] = mcs_study_json(r.table3_drifted);
+    t["rows"] = rows;
+    return t;
+  };
+  j["table5"] = table(r.static24h, true);
+  j["table6"] = table(r.lake, false);
+  const RateCheck& c = r.rate_check;
+  j["rate_check"] = {{"done", c.done},
+                     {"full_rate_hz", c.full_rate_hz},
+                     {"reduced_rate_hz", c.reduced_rate_hz},
+                     {"sets", c.sets},
+                     {"noise_free_final_error_full_m", c.full_m},
+                     {"noise_free_final_error_reduced_m", c.reduced_m},
+                     {"max_relative_difference", c.max_relative}};
+  j["scenario"] = {{"lat_deg", r.table3.scenario.site.lat_deg()},
+                   {"dwell_s", r.table3.scenario.dwell_s},
+                   {"positions", r.table3.observability.positions},
+                   {"noise", noise_json(r.table3.scenario.noise)}};
+  auto stages = nlohmann::ordered_json::object();
+  for (const auto& [stage, s] : r.stage_wall_s) stages[stage] = s;
+  j["stage_wall_s"] = stages;
   return j;
 }
 
 std::string reproduction_markdown(const ReproduceResult& r) {
-  const calib::McsStudyResult& t3 = r.table3;
-  std::string md;
-  auto add = [&md](const std::string& s) { md += s; };
-  add("# fogcal reproduction of the MCS-NAFSA FOG recalibration study\n\n");
-  add(fmt::format(
-      "Paper: *A Novel Artificial Fish Swarm Algorithm for Recalibration of Fiber Optic "
-      "Gyroscope Error Parameters*, Sensors 2015, 15(5):10547. Everything below was "
-      "measured by `fogcal reproduce{}` with master seed {} in {:.1f} s; the paper's "
-      "printed numbers stand beside ours and are never used as targets.\n\n",
-      r.options.quick ? " --quick" : "", r.options.seed, r.wall_s));
-  add(fmt::format(
-      "Scenario: {} static positions (cube: 6 faces up x 4 headings) at {:.1f} deg N, "
-      "{:.0f} s each; sensor of the paper's Table 4: {}; truth = the preset column of Table 3 "
-      "(the paper's set-up: the truth at the centre of every search box); {} Monte Carlo runs; "
-      "indicator `{}`. A second study below draws the truth from a prior instead.\n\n",
-      t3.scenario.attitudes.empty() ? 24 : static_cast<int>(t3.scenario.attitudes.size()),
-      t3.scenario.site.lat_deg(), t3.scenario.dwell_s, noise_text(t3.scenario.noise), t3.runs,
-      to_string(t3.indicator)));
+  return reproduction_document(r).markdown();
+}
 
-  // --- Table 3 side by side.
-  add("## Table 3 — MCS identification, side by side\n\n");
-  add("Means and standard deviations over the Monte Carlo runs (paper: MCS-NAFSA). CRLB = "
-      "Cramér-Rao bound of an unbiased estimator that uses only the Earth-rate norm (the 9 "
-      "gauge-fixed observable combinations; misalignments: half the bound of their sum). Two "
-      "estimators may legitimately show less spread: the turntable method, which also uses the "
-      "known attitudes (more information), and a swarm whose search box (preset ± Visual0, paper "
-      "Table 1) is narrower than the bound — it is then pinned near the preset, i.e. biased, and "
-      "the spread says nothing about the data (see the RMSE in results.json).\n\n");
-  std::vector<std::string> names;
-  for (const auto& m : t3.methods) names.push_back(m.name);
-  add("| coef | preset | paper mean | paper std |");
-  for (const auto& n : names) add(fmt::format(" {} mean | {} std |", n, n));
-  add(" CRLB |\n|---|---|---|---|");
-  for (std::size_t i = 0; i < names.size(); ++i) add("---|---|");
-  add("---|\n");
-  for (int c = 0; c < kNumCoefficients; ++c) {
-    const auto cs = static_cast<std::size_t>(c);
-    add(fmt::format("| {} | {:.8g} | {:.8g} | {:.4g} |", kCoefficientNames[cs], t3.truth[c],
-                    paper::kTable3Mean[cs], paper::kTable3Std[cs]));
-    for (const auto& m : t3.methods) {
-      add(fmt::format(" {:.8g} | {:.3e} |", m.mc.stats.mean[cs], m.mc.stats.std[cs]));
-    }
-    add(fmt::format(" {:.3e} |\n", t3.crlb.std_coefficients[cs]));
-  }
-  add("\nObservable combinations (the only ones the Earth-rate norm determines): std over the runs "
-      "and the bound.\n\n| combination | CRLB |");
-  for (const auto& n : names) add(fmt::format(" {} std | {} std/CRLB |", n, n));
-  add("\n|---|---|");
-  for (std::size_t i = 0; i < names.size(); ++i) add("---|---|");
-  add("\n");
-  for (int q = 0; q < calib::kNumObservable; ++q) {
-    add(fmt::format("| {} | {} |", calib::kObservableNames[static_cast<std::size_t>(q)],
-                    sci(t3.crlb.std_observable[q])));
-    for (const auto& m : t3.methods) {
-      add(fmt::format(" {} | {:.2f} |", sci(m.observable.std[q]),
-                      m.observable.std[q] / t3.crlb.std_observable[q]));
-    }
-    add("\n");
-  }
-  add("\nCost per run: ");
-  for (const auto& m : t3.methods) {
-    add(fmt::format("{} {:.0f} evaluations ({:.2f} s for all runs); ", m.name,
-                    m.mc.evaluations_per_run, m.mc.wall_s));
-  }
-  add("\n\n![Fig. 1](fig1_scale_factors.png)\n![Fig. 2](fig2_biases.png)\n![Fig. "
-      "3](fig3_misalignments.png)\n\n");
-
-  // --- The drifted-truth study.
-  {
-    const calib::McsStudyResult& d = r.table3_drifted;
-    add("## Table 3 again, with the truth drawn from a prior\n\n");
-    add(fmt::format(
-        "The paper's preset equals its truth, so every search box is centred on the answer. "
-        "Here the truth is drawn from a prior around the preset (±{} ppm, ±{} deg/h, ±{} arcsec "
-        "as 3 sigma), the swarms keep the paper's Table 1 box, and everything else is as above "
-        "({} runs). \"held\" is the fraction of runs in which the estimate ended within 1 % of "
-        "its box edge: that value is the box's, not the data's. RMSE is against the truth.\n\n",
-        d.prior.scale_factor_ppm, d.prior.bias_dph, d.prior.misalignment_arcsec, d.runs));
-    add("| coef | truth − preset |");
-    for (const auto& m : d.methods) add(fmt::format(" {} RMSE | {} held |", m.name, m.name));
-    add(" CRLB |\n|---|---|");
-    for (std::size_t i = 0; i < d.methods.size(); ++i) add("---|---|");
-    add("---|\n");
-    for (int c = 0; c < kNumCoefficients; ++c) {
-      const auto cs = static_cast<std::size_t>(c);
-      add(fmt::format("| {} | {:+.3e} |", kCoefficientNames[cs], d.truth[c] - d.preset[c]));
-      for (const auto& m : d.methods) {
-        const double held = m.mc.stats.at_bound_fraction[cs];
-        add(fmt::format(" {} | {} |", sci(m.mc.stats.rmse[cs]),
-                        held > 0.0 ? fmt::format("**{:.0f} %**", 100.0 * held) : std::string("—")));
-      }
-      add(fmt::format(" {} |\n", sci(d.crlb.std_coefficients[cs])));
-    }
-    add("\n");
-  }
-
-  // --- Observability.
-  add("## What the Earth-rate norm can observe\n\n");
-  add(
-      fmt::format("The norm depends on A = K·E only through A·Aᵀ, so a rotation of the triad is "
-                  "invisible: the Jacobian of the residuals over the 12 coefficients has rank {} "
-                  "on this attitude set (condition number of the observable part {:.3g}). The 3 "
-                  "antisymmetric misalignment differences Egij−Egji are not determined; every "
-                  "method here holds them at the preset, so their \"estimates\" in the paper's "
-                  "Table 3 only reflect the preset and the search box, and their standard "
-                  "deviations there (~3e-5) describe the swarm, not the triad.\n\n",
-                  t3.observability.rank, t3.observability.condition_number));
-
-  // --- Figure 4.
-  add("## Figure 4 — indicator vs iteration identifying K\n\n![Fig. 4](fig4_indicator.png)\n\n");
-  for (const auto& tr : t3.traces) {
-    if (tr.log.empty()) continue;
-    add(
-        fmt::format("- {}: current-swarm best {:.4g} after initialisation, {:.4g} at the end, "
-                    "best ever {:.4g} ({} evaluations).\n",
-                    tr.method, tr.log.front().current_best, tr.log.back().current_best,
-                    tr.log.back().best_ever, tr.log.back().evaluations));
-  }
-  add(fmt::format(
-      "\nThe paper quotes SAFSA settling at {} (deg/h)². Our indicator floor is set by the "
-      "sensor noise the paper states (Table 4): with position means scattering by a few "
-      "0.001 deg/h, d_k = |w|² − w_ie² scatters by ≈ 2·w_ie·δw ≈ 0.1 (deg/h)², so no "
-      "optimiser can reach the paper's stopping rule sigma < 1e-8 on such data; the "
-      "paper's curves imply much less noise than its own sensor table.\n\n",
-      paper::kFigure4SafsaFinal));
-
-  // --- Navigation sets.
-  const double lat = r.static24h.site.lat_rad;
-  const Attitude& bench = r.static24h.attitude;
-  add("## Coefficient sets judged by navigation\n\n");
-  add("The triad's coefficients drifted from the turntable presets (\"now\" = presets + scale "
-      "+25/−15/+35 ppm, biases +0.004/−0.003/+0.002 deg/h, misalignments ~1e-5). OAFSA, NAFSA and "
-      "LM recalibrate from one fresh simulated 24-position data set; the conventional set keeps "
-      "the stale presets; `truth` navigates with the exact now values.\n\n");
-  add("| set | how | K error vs now (ppm) | bias error vs now (deg/h) | rms indicator | residual "
-      "polar rate (deg/h) |\n|---|---|---|---|---|---|\n");
-  for (const auto& s : r.sets) {
-    std::string k, b;
-    for (int i = 0; i < 3; ++i) {
-      k += fmt::format("{}{:+.1f}", i ? " / " : "",
-                       1e6 * (s.coefficients[Kgx + i] / r.now[Kgx + i] - 1.0));
-      b += fmt::format("{}{:+.4f}", i ? " / " : "", s.coefficients[wxo + i] - r.now[wxo + i]);
-    }
-    add(fmt::format(
-        "| {} | {} | {} | {} | {:.3g} | {:+.5f} |\n", s.name, s.how, k, b, s.indicator_rms,
-        polar_component_dph(residual_rate_enu_dph(s.coefficients, r.now, bench, lat), lat)));
-  }
-
-  // --- Table 5.
-  add(fmt::format("\n## Table 5 — {:.0f} h static navigation, self-aligned ({:.0f} Hz)\n\n",
-                  r.static24h.duration_s / 3600.0, r.static24h.rate_hz));
-  add("| method | fogcal final error (nmi) | fogcal max (nmi) | paper (nmi) | noise-free log: "
-      "final (nmi) | linear-model prediction (nmi) |\n|---|---|---|---|---|---|\n");
-  std::vector<double> polar(r.sets.size());
-  for (std::size_t i = 0; i < r.sets.size(); ++i) {
-    const auto& n = r.static24h.runs[i];
-    polar[i] =
-        polar_component_dph(residual_rate_enu_dph(r.sets[i].coefficients, r.now, bench, lat), lat);
-    add(fmt::format("| {} | {:.4f} | {:.4f} | {} | {:.4f} | {:.3f} |\n", r.sets[i].name,
-                    n.errors.final_m / units::kNauticalMile, n.errors.max_m / units::kNauticalMile,
-                    i < 3 ? fmt::format("{:.4f}", paper::kTable5Nmi[i]) : "—",
-                    r.static24h.runs_noise_free[i].errors.final_m / units::kNauticalMile,
-                    1018.0 * std::abs(polar[i]) * r.static24h.duration_s / 86400.0));
-  }
-  add("\nThe prediction is navigation.md's linear model, ≈ 1018 nmi per deg/h of polar-axis rate "
-      "error per 24 h (R·cos L·ε·t): a self-aligned static run turns the east rate error into a "
-      "heading error, so only the polar component of the residual (bias plus scale and "
-      "misalignment times Earth rate) drives the drift. The noise-free column navigates the same "
-      "trajectory simulated without sensor noise, i.e. the coefficient errors alone; the `truth` "
-      "row of the noisy run is the floor that the paper's sensor noise leaves in one 24 h run."
-      "\n\n![Fig. 6](fig6_static_error.png)\n\n");
-
-  // --- Table 6.
-  add(fmt::format(
-      "## Table 6 — lake run against DGPS ({:.2f} h after a {:.0f} s moored alignment)\n\n",
-      r.lake.duration_s / 3600.0, 600.0));
-  add("| method | North (m) | East (m) | paper North (m) | paper East (m) | max horizontal (m) | "
-      "noise-free North / East (m) |\n|---|---|---|---|---|---|---|\n");
-  for (std::size_t i = 0; i < r.sets.size(); ++i) {
-    const auto& n = r.lake.runs[i];
-    const auto& q = r.lake.runs_noise_free[i];
-    add(fmt::format("| {} | {:+.2f} | {:+.2f} | {} | {} | {:.1f} | {:+.1f} / {:+.1f} |\n",
-                    r.sets[i].name, n.errors.final_north_m, n.errors.final_east_m,
-                    i < 3 ? fmt::format("{:.4f}", paper::kTable6North[i]) : "—",
-                    i < 3 ? fmt::format("{:.4f}", paper::kTable6East[i]) : "—", n.errors.max_m,
-                    q.errors.final_north_m, q.errors.final_east_m));
-  }
-  add("\nThe noisy run includes the accelerometer errors of a navigation-grade triad (biases of "
-      "20-40 µg, 10 µg/√Hz), the Gauss-Markov gyro bias and ARW; they are common to every row, so "
-      "differences between rows are the coefficient sets' doing.\n");
-  add("\n![Fig. 7](fig7_lake_trajectories.png)\n\n");
-
-  // --- Discussion.
-  add("## Where fogcal differs from the paper, and why\n\n");
-  const auto* nafsa = find_method(t3, "nafsa");
-  const auto* lm = find_method(t3, "lm");
-  if (nafsa != nullptr) {
-    const double k_ppm = 1e6 * t3.crlb.std_coefficients[Kgx] / t3.truth[Kgx];
-    add(fmt::format(
-        "1. **Scale-factor and bias precision from Earth rate alone.** The paper reports a "
-        "K spread of 0.0146 bit·h/° (23 ppm) together with a bias spread of 0.0016 deg/h. "
-        "For the paper's own sensor and a 24 x {:.0f} s schedule the Cramér-Rao bound is "
-        "{:.3g} bit·h/° ({:.0f} ppm) for Kgx and {:.3g} deg/h for wxo: the Earth rate "
-        "(15 deg/h) is a small lever on a scale factor, so a 23 ppm spread with Earth-rate "
-        "data alone needs {:.1f}x less noise than the stated sensor has{}.\n",
-        t3.scenario.dwell_s, t3.crlb.std_coefficients[Kgx], k_ppm, t3.crlb.std_coefficients[wxo],
-        k_ppm / 23.0,
-        lm ? fmt::format(" (LM, which attains the bound, measures {:.3g} bit·h/°)",
-                         lm->mc.stats.std[Kgx])
-           : ""));
-    const double k_bias_ppm = 1e6 * (nafsa->mc.stats.mean[Kgx] / t3.truth[Kgx] - 1.0);
-    add(fmt::format(
-        "2. **The swarms' answer is bounded by the search box, not by the data.** NAFSA's Kgx "
-        "spread here is {:.3g} bit·h/° ({:.2f}x the bound) and its mean sits {:+.0f} ppm from "
-        "the truth (standard error of that mean {:.0f} ppm). The box (preset ± Visual0) is "
-        "centred on the truth because the paper's preset equals its truth, and with CF ~ U(0,1) "
-        "Visual shrinks by ≈ e per iteration, so after a few iterations the fish stop moving "
-        "(Fig. 4: flat after ~5 iterations). Where the box is narrower than the bound "
-        "(wzo ± 1e-4 deg/h, the last misalignments) the swarms report spreads far below the "
-        "bound: they return the preset, which in the paper's study is the answer.\n",
-        nafsa->mc.stats.std[Kgx], nafsa->mc.stats.std[Kgx] / t3.crlb.std_coefficients[Kgx],
-        k_bias_ppm,
-        1e6 * nafsa->mc.stats.std[Kgx] / t3.truth[Kgx] / std::sqrt(static_cast<double>(t3.runs))));
-  }
-  {
-    const double agree_ppm = 1e6 * std::abs(paper::kTable3Mean[Kgx] / t3.truth[Kgx] - 1.0);
-    const double se_ppm = 1e6 * paper::kTable3Std[Kgx] / t3.truth[Kgx] / std::sqrt(100.0);
-    add(fmt::format(
-        "3. **A mean that agrees to {:.4f} ppm cannot be established by 100 runs of {:.0f} ppm "
-        "spread**: the standard error of the paper's 100-run Kgx mean is {:.2f} ppm, {:.0f}x the "
-        "agreement it reports.\n",
-        agree_ppm, 1e6 * paper::kTable3Std[Kgx] / t3.truth[Kgx], se_ppm, se_ppm / agree_ppm));
-  }
-  add("4. **The sigma indicator (eq. 14) ignores a common offset of the d_k**: scaling every K by "
-      "λ "
-      "and the biases by 1/λ divides sigma by λ², so its minimum runs to the box edge; fogcal "
-      "offers "
-      "`--indicator rms` (default for real recalibration) and LM on r_k = |w_hat| − w_ie.\n");
-  add("5. **Six misalignments from the norm**: only the 3 symmetric sums Egij+Egji are observable "
-      "(rank above); the paper's six separate values and spreads are not determined by its "
-      "data.\n");
-  add("6. **Recalibrating from the 24 h static navigation log** (paper §5.1.1) is impossible: the "
-      "log "
-      "has one attitude, i.e. one norm equation for 9 unknowns. fogcal recalibrates from a "
-      "separate "
-      "multi-position set and refuses single-attitude data (`recalibrate` on the PSINS RLG log "
-      "reports a quadric rank below 9).\n");
-  {
-    const double nf_conv = r.static24h.runs_noise_free[0].errors.final_m / units::kNauticalMile;
-    const double floor = r.static24h.runs.back().errors.final_m / units::kNauticalMile;
-    const double floor_max = r.static24h.runs.back().errors.max_m / units::kNauticalMile;
-    const double paper_gain = paper::kTable5Nmi[0] - paper::kTable5Nmi[2];
-    add(fmt::format(
-        "7. **Table 5 differences.** The paper's NAFSA gain of {:.2f} nmi in 24 h corresponds to "
-        "≈ {:.5f} deg/h of polar-axis rate by the linear model, {:.0f}x below the sensor's bias "
-        "instability (0.005 deg/h). In our noisy run the exact coefficients (`truth`) still end "
-        "at {:.2f} nmi (max {:.2f} nmi): one 24 h run per method cannot resolve the paper's "
-        "differences. Without noise, the stale presets alone give {:.2f} nmi.\n",
-        paper_gain, paper_gain / 1018.0, 0.005 / (paper_gain / 1018.0), floor, floor_max, nf_conv));
-  }
-  {
-    double best_k = 0.0;
-    int better = 0;
-    for (std::size_t i = 1; i + 1 < r.sets.size(); ++i) {
-      if (r.static24h.runs_noise_free[i].errors.final_m <
-          r.static24h.runs_noise_free[0].errors.final_m)
-        ++better;
-    }
-    for (const auto& s : r.sets) {
-      if (s.name == "LM") best_k = 1e6 * std::abs(s.coefficients[Kgx] / r.now[Kgx] - 1.0);
-    }
-    add(fmt::format(
-        "8. **Recalibration from Earth rate cannot correct a tens-of-ppm scale-factor drift.** "
-        "With the paper's "
-        "sensor and a 24 x {:.0f} s schedule the scale-factor bound is ~{:.0f} ppm, larger than "
-        "the drift it should correct (tens of ppm): here LM, the best of the estimators, lands "
-        "{:.0f} ppm from the true Kgx. The recalibrated sets improve the biases (errors "
-        "~0.001 deg/h against a 0.002-0.004 deg/h drift) but not K; on the noise-free 24 h log "
-        "{} of the three recalibrated sets beat the stale presets. The paper's 23 ppm spread "
-        "(item 1) is what would make its navigation gains possible.\n",
-        t3.scenario.dwell_s, 1e6 * t3.crlb.std_coefficients[Kgx] / t3.truth[Kgx], best_k, better));
-  }
-  add(fmt::format(
-      "9. **Table 6** end-point errors after {:.1f} h reach {:.0f} m even with the "
-      "exact coefficients: free-inertial errors of a 0.005 deg/h triad with 20-40 µg "
-      "accelerometers "
-      "after a moored alignment. The paper's 5-20 m end-point errors over a ship run with "
-      "manoeuvres are far below what this sensor class delivers unaided; the paper does not say "
-      "whether its SINS was damped or aided, so we report the free-inertial figure.\n",
-      r.lake.duration_s / 3600.0, r.lake.runs.back().errors.final_m));
-  return md;
+std::string reproduction_html(const ReproduceResult& r, const fs::path& dir) {
+  return reproduction_document(r).html(dir);
 }
 
 void write_reproduction(const ReproduceResult& r, const fs::path& dir, bool force) {
@@ -455,32 +593,36 @@ void write_reproduction(const ReproduceResult& r, const fs::path& dir, bool forc
   fs::create_directories(dir, ec);
   if (ec) throw_input_error(dir.string(), 0, "cannot create the output folder");
   for (const auto& p : reproduction_outputs(dir)) check_output_path(p, force);
-  write_mcs_figures(r.table3, dir, force);
-  {
-    std::vector<std::string> names;
-    std::vector<const nav::PositionErrors*> errs;
-    for (std::size_t i = 0; i < r.sets.size(); ++i) {
-      names.push_back(r.sets[i].name);
-      errs.push_back(&r.static24h.runs[i].errors);
-    }
-    Figure f = position_error_figure(names, errs);
-    f.title = "Fig. 6 - static positioning error (paper eq. 15)";
-    write_figure(f, dir / "fig6_static_error", force);
+  // Every figure, then gnuplot on two of them at a time.
+  std::vector<std::pair<fs::path, FigurePage>> pages;
+  for (auto& [stem, page] : mcs_figures(r.table3, "", "paper set-up")) {
+    pages.emplace_back(dir / (stem + ".png"), std::move(page));
   }
-  {
-    std::vector<std::string> names;
-    std::vector<const TrajectoryLog*> runs;
-    for (std::size_t i = 0; i < r.sets.size(); ++i) {
-      names.push_back(r.sets[i].name);
-      runs.push_back(&r.lake.runs[i].trajectory);
-    }
-    Figure f =
-        trajectory_figure(names, runs, &r.lake.reference, r.lake.runs.front().initial_position);
-    f.title = "Fig. 7 - lake run: trajectories against DGPS";
-    write_figure(f, dir / "fig7_lake_trajectories", force);
+  calib::McsStudyResult drifted = r.table3_drifted;
+  drifted.traces.clear();
+  for (auto& [stem, page] : mcs_figures(drifted, kDriftedSuffix, "drifted truth")) {
+    pages.emplace_back(dir / (stem + ".png"), std::move(page));
   }
+  const std::string hours = fmt::format("{:.0f} h", r.static24h.duration_s / units::kHour);
+  pages.emplace_back(dir / kStaticFigure,
+                     judge_figure(r.static24h, fmt::format("Fig. 6: {} static navigation, {} "
+                                                           "realisations per set",
+                                                           hours, r.static24h.runs)));
+  pages.emplace_back(dir / kStaticSetsFigure,
+                     judge_sets_figure(r.static24h, fmt::format("Fig. 6b: {} static navigation "
+                                                                "per coefficient set",
+                                                                hours)));
+  pages.emplace_back(dir / kLakeFigure,
+                     judge_figure(r.lake, fmt::format("Fig. 7: lake run against DGPS, {} "
+                                                      "realisations per set",
+                                                      r.lake.runs)));
+  pages.emplace_back(dir / kLakeSetsFigure,
+                     judge_sets_figure(r.lake, "Fig. 7b: lake run per coefficient set"));
+  tbb::parallel_for(std::size_t{0}, pages.size(),
+                    [&](std::size_t i) { write_figure(pages[i].second, pages[i].first, force); });
   write_text_file(dir / "results.json", reproduction_json(r).dump(2) + "\n", force);
   write_text_file(dir / "report.md", reproduction_markdown(r), force);
+  write_text_file(dir / "report.html", reproduction_html(r, dir), force);
 }
 
 }  // namespace fogcal::report

@@ -34,6 +34,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "fogcal/core/enum_names.hpp"
 #include "fogcal/geo/attitude.hpp"
 #include "fogcal/geo/geodetic.hpp"
 #include "fogcal/io/imu_log.hpp"
@@ -41,9 +42,20 @@
 namespace fogcal::nav {
 
 enum class AlignmentMethod { static_coarse, static_fine, moored, reference };
+/// The methods' names (the CLI's `--align` choices).
+inline constexpr EnumTable<AlignmentMethod, 4> kAlignmentMethodNames{
+    {{AlignmentMethod::static_coarse, "coarse"},
+     {AlignmentMethod::static_fine, "static"},
+     {AlignmentMethod::moored, "moored"},
+     {AlignmentMethod::reference, "reference"}}};
 std::string_view to_string(AlignmentMethod m);
 /// "coarse" | "static" | "moored" | "reference" (OptionError otherwise).
 AlignmentMethod alignment_method_from_string(std::string_view s);
+
+/// The share of the window the coarse stage takes by default for `m` [choice]: 0.5 for moored
+/// (the inertial-frame double vector uses the integrated specific force at t/2 and t, and the
+/// sway must average out), 0.3 otherwise.
+double default_coarse_fraction(AlignmentMethod m);
 
 struct AlignmentOptions {
   AlignmentMethod method = AlignmentMethod::static_fine;

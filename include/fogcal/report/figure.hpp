@@ -11,7 +11,11 @@
 ///                                  `point_size` as gnuplot lc/dt/lw/pt/ps
 ///   band                           y_low..y_high filled (gnuplot filledcurves, transparent
 ///                                  fill of `fill_opacity`); y is not used
+///   box plot                       one box per x (`boxes`, Tukey: box q1..q3 with the median,
+///                                  whiskers to the furthest value within 1.5 IQR), gnuplot
+///                                  candlesticks of width `box_width` (x units); y is not used
 /// Non-finite values are written as empty CSV fields (gnuplot skips them).
+/// Categorical x axes: `xtics` replaces the numbered tics by labels at given positions.
 #pragma once
 
 #include <array>
@@ -28,6 +32,15 @@ namespace fogcal::report {
 inline constexpr std::array<std::string_view, 8> kOkabeIto = {
     "#000000", "#E69F00", "#56B4E9", "#009E73", "#F0E442", "#0072B2", "#D55E00", "#CC79A7"};
 
+/// Tukey box-plot statistics of one group of values.
+struct BoxSummary {
+  double q1 = 0.0, median = 0.0, q3 = 0.0;
+  double whisker_low = 0.0, whisker_high = 0.0;  ///< furthest values within 1.5 IQR of the box
+  std::vector<double> outliers;                  ///< values beyond the whiskers
+};
+/// The summary of `values` (quartiles of core/quantile.hpp); all zero for no values.
+BoxSummary box_summary(std::vector<double> values);
+
 struct Series {
   std::string name;
   std::vector<double> x;
@@ -42,8 +55,26 @@ struct Series {
   double point_size = 0.0;     ///< 0: gnuplot's default
   double fill_opacity = 0.25;  ///< band fill, 0..1
   bool in_key = true;          ///< false: drawn without a legend entry
+  /// A box plot when given (each at the x of the same index; y, y_low, y_high unused).
+  std::vector<BoxSummary> boxes;
+  double box_width = 0.5;  ///< x units
 
   bool is_band() const { return !y_low.empty() || !y_high.empty(); }
+  bool is_box() const { return !boxes.empty(); }
+};
+
+/// A straight line from (x1, y1) to (x2, y2) in the axes' coordinates (box edges, bounds).
+struct LineSegment {
+  double x1 = 0.0, y1 = 0.0, x2 = 0.0, y2 = 0.0;
+  std::string color;  ///< "#RRGGBB"; empty: grey
+  int dash = 0;       ///< gnuplot dashtype; 0 = solid
+  double width = 1.0;
+};
+
+/// A labelled tic on a categorical axis.
+struct Tic {
+  double at = 0.0;
+  std::string label;
 };
 
 /// Text placed at (x, y): in the axes' coordinates, or with `graph` in fractions of the plot
@@ -57,6 +88,7 @@ struct Label {
   double dx_char = 0.0;        ///< offset in character widths / heights
   double dy_char = 0.0;
   bool graph = false;
+  double font_size = 0.0;  ///< points; 0: the figure's font
 };
 
 struct Figure {
@@ -76,6 +108,8 @@ struct Figure {
   int height_px = 600;
   std::vector<Series> series;
   std::vector<Label> labels;
+  std::vector<LineSegment> lines;
+  std::vector<Tic> xtics;                   ///< non-empty: only these labelled tics on x
   std::vector<std::string> extra_commands;  ///< raw gnuplot lines (e.g. arrows), optional
 };
 

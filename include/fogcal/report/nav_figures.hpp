@@ -1,8 +1,14 @@
 /// @file
-/// Figures of navigation runs: horizontal positioning error against time, and trajectories
-/// East/North relative to an origin.
+/// Figures of navigation runs (`fogcal navigate --plot`): the North, East and horizontal
+/// positioning errors against time, one line per coefficient set, and the trajectories
+/// East/North relative to the start beside the reference.
+///
+/// The trajectory panel keeps one scale on both axes but a square window around the track
+/// (the shorter extent padded), so a long thin track is not squashed into a strip; axes in m,
+/// or km beyond 5 km.
 #pragma once
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -13,12 +19,22 @@
 
 namespace fogcal::report {
 
-/// Horizontal positioning error (nmi) over time (h), one series per named run.
-Figure position_error_figure(const std::vector<std::string>& names,
-                             const std::vector<const nav::PositionErrors*>& errors);
-/// Trajectories East/North in m relative to `origin`; the reference first when given.
+/// North, East and horizontal error (m; nmi for runs longer than 3 h) against time (min; h
+/// beyond 3 h), one series per named run, three panels.
+FigurePage position_error_figure(const std::vector<std::string>& names,
+                                 const std::vector<const nav::PositionErrors*>& errors);
+/// Trajectories East/North relative to `origin`; the reference first when given.
 Figure trajectory_figure(const std::vector<std::string>& names,
                          const std::vector<const TrajectoryLog*>& runs,
                          const TrajectoryLog* reference, const Geodetic& origin);
+
+/// The images `navigate --plot PATH` writes: the errors at PATH (PATH.png unless it ends in
+/// .png or .svg) and, with a reference, the trajectories at <stem>_trajectory.<same ext>.
+struct NavigatePlotPaths {
+  std::filesystem::path errors, trajectory;
+  /// Every file of both figures (images, CSVs, scripts), to check before navigating.
+  std::vector<std::filesystem::path> all(bool with_trajectory) const;
+};
+NavigatePlotPaths navigate_plot_paths(const std::filesystem::path& plot);
 
 }  // namespace fogcal::report

@@ -1,9 +1,13 @@
 /// @file
-/// JSON of navigation runs.
+/// JSON and text of navigation runs (`fogcal navigate`).
 #pragma once
+
+#include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "fogcal/judge/log_verdict.hpp"
 #include "fogcal/nav/navigate.hpp"
 
 namespace fogcal::report {
@@ -12,5 +16,15 @@ namespace fogcal::report {
 /// initial_position {lat_deg, lon_deg, h_m}, duration_s, samples, final/max/rms_position_error_m,
 /// final_north_error_m, final_east_error_m, final_position_error_nmi, error_reference, wall_s.
 nlohmann::ordered_json navigate_json(const nav::NavigateResult& r);
+
+/// Several sets on one log: the first set's summary keys at the top (as navigate_json), then
+/// sets [{name, source, covariance_from, <summary keys>, predicted_final_error_m {mean, std}}]
+/// and linear_model {at, H_m_per_unit} when predicted.
+nlohmann::ordered_json navigate_sets_json(const judge::LogVerdict& v,
+                                          const std::vector<judge::CoefficientSet>& sets);
+
+/// One line per set: final, max, North, East and the prediction ± its propagated std.
+std::string navigate_sets_text(const judge::LogVerdict& v,
+                               const std::vector<judge::CoefficientSet>& sets);
 
 }  // namespace fogcal::report

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <string_view>
 
 #include "fogcal/model/coefficients.hpp"
 
@@ -22,11 +23,29 @@ inline constexpr std::array<double, kNumCoefficients> kTable3Std = {
 /// Figure 4: SAFSA's final indicator identifying K, (deg/h)^2.
 inline constexpr double kFigure4SafsaFinal = 0.002584;
 
-/// Table 5: 24 h static positioning error, nmi (conventional, OAFSA, NAFSA).
-inline constexpr std::array<double, 3> kTable5Nmi = {4.4895, 4.4988, 4.2550};
+/// Table 3: the number of Monte Carlo runs behind the paper's means and spreads.
+inline constexpr int kTable3Runs = 100;
 
-/// Table 6: lake run end-point errors, m (conventional, OAFSA, NAFSA).
-inline constexpr std::array<double, 3> kTable6North = {5.1154, 5.2131, 5.0134};
-inline constexpr std::array<double, 3> kTable6East = {20.0253, 20.3580, 8.1689};
+/// Tables 5 and 6 per coefficient set, keyed by the set's name in fogcal's reports
+/// ("conventional" is the paper's turntable calibration).
+struct NavigationRow {
+  std::string_view set;
+  double table5_nmi;      ///< 24 h static positioning error, nmi
+  double table6_north_m;  ///< lake run end-point North error, m
+  double table6_east_m;   ///< lake run end-point East error, m
+};
+inline constexpr std::array<NavigationRow, 3> kNavigation = {{
+    {"conventional", 4.4895, 5.1154, 20.0253},
+    {"OAFSA", 4.4988, 5.2131, 20.3580},
+    {"NAFSA", 4.2550, 5.0134, 8.1689},
+}};
+
+/// The paper's row for a set, nullptr when the paper has none (LM, stale preset, truth).
+constexpr const NavigationRow* navigation_row(std::string_view set) {
+  for (const auto& r : kNavigation) {
+    if (r.set == set) return &r;
+  }
+  return nullptr;
+}
 
 }  // namespace fogcal::report::paper
