@@ -186,7 +186,8 @@ bool is_imu_csv(const std::filesystem::path& path) {
   return first.rfind(kMagic, 0) == 0;
 }
 
-void write_imu_csv(const std::filesystem::path& path, const RawImuLog& log, bool force) {
+void write_imu_csv(const std::filesystem::path& path, const RawImuLog& log, bool force,
+                   const std::function<void(double)>& progress) {
   log.validate();
   AtomicOutputFile out(path, force);
   fmt::memory_buffer buf;
@@ -216,6 +217,7 @@ void write_imu_csv(const std::filesystem::path& path, const RawImuLog& log, bool
     if (buf.size() > (1u << 16)) {
       out.write(std::string_view(buf.data(), buf.size()));
       buf.clear();
+      if (progress) progress(static_cast<double>(k) / static_cast<double>(log.size()));
     }
   }
   out.write(std::string_view(buf.data(), buf.size()));

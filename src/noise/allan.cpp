@@ -328,14 +328,7 @@ AllanCurve empty_curve(std::size_t n, double dt_s, const AllanOptions& options) 
 }  // namespace
 
 std::string_view to_string(AllanKind kind) {
-  switch (kind) {
-    case AllanKind::overlapping:
-      return "overlapping";
-    case AllanKind::modified:
-      return "modified";
-    default:
-      return "total";
-  }
+  return enum_name(kAllanKindNames, kind);
 }
 
 void AllanOptions::validate() const {

@@ -169,7 +169,8 @@ void read_samples(const fs::path& path, const AllanInputOptions& o, AllanInput& 
   }
 }
 
-void read_imu(const fs::path& path, ImuFormat format, const AllanInputOptions& o, AllanInput& in) {
+void read_imu(const fs::path& path, ImuFormat format, const AllanInputOptions& o, AllanInput& in,
+              const std::function<void(double)>& progress) {
   if (format == ImuFormat::automatic) format = detect_imu_format(path);
   const std::unique_ptr<ImuReader> reader = open_imu_reader(path, format);
   const ImuHeader& h = reader->header();
@@ -198,6 +199,7 @@ void read_imu(const fs::path& path, ImuFormat format, const AllanInputOptions& o
                       : Eigen::Vector3d::Zero();
       b.add(index, chunk.t_s[k], w, a);
     }
+    if (progress) progress(reader->fraction_read());
   }
 }
 
@@ -222,7 +224,20 @@ void AllanInputOptions::validate() const {
   if (coefficients) coefficients->validate(coefficients_source);
 }
 
-AllanInput read_allan_input(const fs::path& path, const AllanInputOptions& o) {
+std::array<bool, kAllanAxes> parse_allan_axes(std::string_view text) {
+  std::array<bool, kAllanAxes> axes{};
+  std::size_t p = 0;
+  while (p <= text.size()) {
+    const std::size_t q = std::min(text.find(',', p), text.size());
+    axes[static_cast<std::size_t>(parse_enum(kAllanAxisNames, text.substr(p, q - p), "--axes"))] =
+        true;
+    p = q + 1;
+  }
+  return axes;
+}
+
+AllanInput read_allan_input(const fs::path& path, const AllanInputOptions& o,
+                            const std::function<void(double)>& progress) {
   o.validate();
   AllanInput in;
   in.source = path.string();
@@ -230,7 +245,7 @@ AllanInput read_allan_input(const fs::path& path, const AllanInputOptions& o) {
   if (o.format == kSamplesCsv || (o.format == "auto" && looks_like_samples_csv(path))) {
     read_samples(path, o, in);
   } else {
-    read_imu(path, parse_enum(kImuFormatNames, o.format, "--format"), o, in);
+    read_imu(path, parse_enum(kImuFormatNames, o.format, "--format"), o, in, progress);
   }
   in.duration_s = static_cast<double>(in.samples) * in.dt_s;
   if (in.samples == 0) {

@@ -1,5 +1,9 @@
 #include "fogcal/report/allan_report.hpp"
 
+#include <atomic>
+#include <mutex>
+#include <set>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -8,6 +12,7 @@
 #include <tbb/parallel_for.h>
 
 #include "fogcal/core/error.hpp"
+#include "fogcal/core/output_file.hpp"
 #include "fogcal/core/seed.hpp"
 #include "fogcal/noise/datasheet.hpp"
 
@@ -257,7 +262,8 @@ const AllanAxisReport* AllanReport::find(AllanAxis a) const {
   return nullptr;
 }
 
-AllanReport analyse_allan(AllanInput in, const AllanReportOptions& o) {
+AllanReport analyse_allan(AllanInput in, const AllanReportOptions& o,
+                          const std::function<void(double)>& progress) {
   o.validate();
   AllanReport r;
   r.input = in.source;
@@ -292,6 +298,8 @@ AllanReport analyse_allan(AllanInput in, const AllanReportOptions& o) {
     }
   }
   r.axes.resize(todo.size());
+  std::atomic<int> done{0};
+  std::mutex progress_mutex;
   tbb::parallel_for(std::size_t{0}, todo.size(), [&](std::size_t i) {
     const AllanAxis axis = todo[i];
     const auto ai = static_cast<std::size_t>(axis);
@@ -321,6 +329,11 @@ AllanReport analyse_allan(AllanInput in, const AllanReportOptions& o) {
     ar.model_adev.resize(ar.curve.size());
     for (std::size_t k = 0; k < ar.curve.size(); ++k) {
       ar.model_adev[k] = model_sigma(ar.fit.terms, ar.curve.tau_s[k]);
+    }
+    const int d = ++done;
+    if (progress) {
+      const std::lock_guard<std::mutex> lock(progress_mutex);
+      progress(static_cast<double>(d) / static_cast<double>(todo.size()));
     }
   });
   return r;
@@ -751,6 +764,56 @@ FigurePage allan_figure(const AllanReport& r) {
   }
   page.columns = 1;
   return page;
+}
+
+void AllanOutputs::check(bool force) const {
+  // Every output is checked before the log is read, so that a refusal costs nothing and
+  // nothing is written when the analysis fails.
+  std::vector<std::filesystem::path> outputs;
+  if (!json.empty()) outputs.emplace_back(json);
+  if (!csv.empty()) outputs.emplace_back(csv);
+  if (!plot.empty()) {
+    const std::filesystem::path p(plot);
+    if (p.extension() != ".png" && p.extension() != ".svg") {
+      throw_option_error("--plot", fmt::format("'{}' must end in .png or .svg", plot));
+    }
+    const FigureFiles f = figure_files(p);
+    outputs.insert(outputs.end(), {f.image, f.csv, f.script});
+  }
+  std::set<std::filesystem::path> seen;
+  for (const auto& p : outputs) {
+    if (!seen.insert(std::filesystem::absolute(p).lexically_normal()).second) {
+      throw_option_error("--json/--csv/--plot",
+                         fmt::format("two outputs would be written to '{}' (the plot also writes "
+                                     "its data and script beside the image)",
+                                     p.string()));
+    }
+    check_output_path(p, force);
+  }
+  if (!plot.empty() && !gnuplot_available()) {
+    throw InputError("--plot needs gnuplot on PATH (`make deps` installs gnuplot-nox)");
+  }
+}
+
+std::string AllanOutputs::write(const AllanReport& r, bool force) const {
+  std::string lines;
+  if (!json.empty()) {
+    const nlohmann::ordered_json j = allan_json(r);
+    write_text_file(json, j.dump(2) + "\n", force);
+    lines += fmt::format("wrote {}{}\n", json,
+                         j.contains("noise_model") ? " (also a --noise model file)" : "");
+  }
+  if (!csv.empty()) {
+    write_text_file(csv, allan_csv(r), force);
+    lines += fmt::format("wrote {}\n", csv);
+  }
+  if (!plot.empty()) {
+    const FigureFiles f = figure_files(plot);
+    write_figure(allan_figure(r), plot, force);
+    lines += fmt::format("wrote {} (data {}, script {})\n", f.image.string(), f.csv.string(),
+                         f.script.string());
+  }
+  return lines;
 }
 
 }  // namespace fogcal::report

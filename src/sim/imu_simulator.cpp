@@ -113,7 +113,8 @@ ImuLog simulate_ideal_increments(const TrajectorySpec& spec, TrajectoryLog* trut
   return log;
 }
 
-ImuSimResult simulate_imu(const TrajectorySpec& spec, const ImuSimOptions& options) {
+ImuSimResult simulate_imu(const TrajectorySpec& spec, const ImuSimOptions& options,
+                          const std::function<void(double)>& progress) {
   spec.validate();
   options.validate();
   ImuSimResult res;
@@ -197,7 +198,11 @@ ImuSimResult simulate_imu(const TrajectorySpec& spec, const ImuSimOptions& optio
                    }
                    imu.accel.col(c) = f;
                    if (go.enabled && (k + 1) % gnss_every == 0) gnss_fix(gen.truth());
+                   if (progress && (k & 0xFFFF) == 0) {
+                     progress(static_cast<double>(k) / static_cast<double>(n));
+                   }
                  });
+  if (progress) progress(1.0);
   return res;
 }
 

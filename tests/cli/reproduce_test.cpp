@@ -57,8 +57,10 @@ TEST(CliReproduce, QuickRunWritesAValidReport) {
     EXPECT_TRUE(j.contains(key)) << key;
   }
   EXPECT_EQ(j["seed"].get<int>(), 7);
-  EXPECT_EQ(j["table5"]["rows"].size(), 5u);
-  EXPECT_EQ(j["table6"]["rows"].size(), 5u);
+  // conventional (the turntable), OAFSA, NAFSA, LM, the stale preset and the exact truth.
+  EXPECT_EQ(j["table5"]["rows"].size(), 6u);
+  EXPECT_EQ(j["table6"]["rows"].size(), 6u);
+  EXPECT_EQ(j["table5"]["rows"][0]["method"], "conventional");
   for (const auto& row : j["table5"]["rows"]) {
     EXPECT_TRUE(row["final_position_error_nmi"].is_number());
     EXPECT_GE(row["final_position_error_nmi"].get<double>(), 0.0);

@@ -28,7 +28,9 @@ TEST(McsReport, JsonTableAndFiguresHaveEveryPart) {
   }
   EXPECT_EQ(j["indicator"], "rms");  // a user's study: rms, not the paper's sigma
   const std::string md = table3_markdown(r);
-  EXPECT_NE(md.find("std/CRLB"), std::string::npos);
+  EXPECT_NE(md.find("RMSE / CRLB"), std::string::npos);
+  EXPECT_NE(md.find("RMSE (ppm)"), std::string::npos);  // RMSE beside std and the bound
+  EXPECT_NE(md.find("std (ppm)"), std::string::npos);
   EXPECT_NE(md.find("Egxy+Egyx"), std::string::npos);
   EXPECT_NE(md.find("ppm"), std::string::npos);
   const auto figs = mcs_figures(r);

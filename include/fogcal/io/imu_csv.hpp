@@ -22,6 +22,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 
 #include "fogcal/io/imu_log.hpp"
 
@@ -32,8 +33,10 @@ RawImuLog read_imu_csv(const std::filesystem::path& path);
 /// True when the file starts with the `# fogcal-imu` line.
 bool is_imu_csv(const std::filesystem::path& path);
 /// Writes an IMU CSV, streamed (24 h at 100 Hz is ~1 GB) to a temporary file renamed into
-/// place at the end; refuses to overwrite without `force`. 12 significant digits.
-void write_imu_csv(const std::filesystem::path& path, const RawImuLog& log, bool force);
+/// place at the end; refuses to overwrite without `force`. 12 significant digits. Progress:
+/// the fraction of the rows written.
+void write_imu_csv(const std::filesystem::path& path, const RawImuLog& log, bool force,
+                   const std::function<void(double)>& progress = {});
 
 /// An SI increment log (e.g. from a PSINS file) as a raw log: kind increment, gyro rad,
 /// accel m/s; header information carried over.

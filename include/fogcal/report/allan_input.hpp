@@ -30,6 +30,7 @@
 #include <array>
 #include <cstddef>
 #include <filesystem>
+#include <functional>
 #include <limits>
 #include <optional>
 #include <string>
@@ -105,8 +106,12 @@ struct AllanInput {
   std::string_view gyro_unit() const { return gyro_dph ? "deg/h" : "output units"; }
 };
 
+/// Axes named in a comma-separated list ("gx,gy,az"); OptionError naming `--axes` otherwise.
+std::array<bool, kAllanAxes> parse_allan_axes(std::string_view list);
+
 /// Reads a log (see the file comment). InputError for files that cannot be used, OptionError
-/// for bad options.
-AllanInput read_allan_input(const std::filesystem::path& path, const AllanInputOptions& options);
+/// for bad options. Progress: the fraction of the log read.
+AllanInput read_allan_input(const std::filesystem::path& path, const AllanInputOptions& options,
+                            const std::function<void(double)>& progress = {});
 
 }  // namespace fogcal::report

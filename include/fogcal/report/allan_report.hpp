@@ -23,6 +23,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <limits>
 #include <optional>
 #include <string>
@@ -106,8 +107,21 @@ struct AllanReport {
 /// Checks that the input is long enough and static (InputError naming the file, the time where
 /// it moves and by how much), then estimates and fits every analysed axis (in parallel; the
 /// result does not depend on the thread count). The input's series are released as the axes
-/// are done.
-AllanReport analyse_allan(AllanInput input, const AllanReportOptions& options);
+/// are done. Progress: the fraction of the axes done.
+AllanReport analyse_allan(AllanInput input, const AllanReportOptions& options,
+                          const std::function<void(double)>& progress = {});
+
+/// The files `fogcal allan` writes (any may be empty): the JSON report, the per-tau CSV and
+/// the figure (F.png or F.svg, with F.csv and F.gp beside it).
+struct AllanOutputs {
+  std::string json, csv, plot;
+  /// Before any work: OptionError for a figure not ending in .png/.svg or two outputs on one
+  /// path (the figure's data and script count), InputError for an existing file without
+  /// `force` or a figure without gnuplot.
+  void check(bool force) const;
+  /// Writes them; one "wrote ..." line per output.
+  std::string write(const AllanReport& r, bool force) const;
+};
 
 /// The noise model of the report (gyro and, when all three were analysed, accelerometer);
 /// nullopt with the reason in `why` when it cannot be one: gyro in output units, not all three

@@ -67,7 +67,9 @@ struct ImuSimResult {
   TrajectorySpec spec;
 };
 
-ImuSimResult simulate_imu(const TrajectorySpec& spec, const ImuSimOptions& options);
+/// Progress: the fraction of the samples simulated (called every 65536 samples).
+ImuSimResult simulate_imu(const TrajectorySpec& spec, const ImuSimOptions& options,
+                          const std::function<void(double)>& progress = {});
 
 /// Perfect SI increments along a trajectory (no sensor model), with the truth every
 /// truth_interval_s in `truth` when given.
