@@ -90,9 +90,10 @@ struct RawImuLog : ImuHeader {
 struct ImuLog {
   std::vector<double> t_s;      ///< time stamp at the end of each sample interval, s
   Eigen::Matrix3Xd dtheta_rad;  ///< angle increments, rad (column k = sample k)
-  Eigen::Matrix3Xd dv_mps;      ///< velocity increments, m/s (0 x 0 when there is no accelerometer)
-  double dt_s = 0.0;            ///< nominal sample interval, s
-  std::string source;           ///< file name, for messages
+  Eigen::Matrix3Xd
+      dv_mps;          ///< velocity increments, m/s (no columns when there is no accelerometer)
+  double dt_s = 0.0;   ///< nominal sample interval, s
+  std::string source;  ///< file name, for messages
   std::optional<Attitude> att0;
   std::optional<Eigen::Vector3d> vel0_enu;
   std::optional<Geodetic> pos0;
@@ -101,6 +102,10 @@ struct ImuLog {
   std::size_t size() const { return t_s.size(); }
   bool has_accel() const { return dv_mps.cols() == dtheta_rad.cols() && dv_mps.cols() > 0; }
 };
+
+/// An ImuLog without samples carrying the header's metadata (source, dt, initial position,
+/// attitude, velocity, gravity): the start of every conversion to SI increments.
+ImuLog imu_log_like(const ImuHeader& h);
 
 /// The gyro sample `g` as a rate in the FOG model's input units (algorithms.md §1): output
 /// units for `counts`, deg/h for physical units (an identity coefficient set then leaves it
