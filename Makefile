@@ -6,7 +6,7 @@ DEMO_OUT ?= fogcal-report
 
 DEB_PACKAGES := cmake ninja-build ccache g++ make clang-format libeigen3-dev libceres-dev \
   libpagmo-dev libcli11-dev nlohmann-json3-dev libfmt-dev libtbb-dev libgtest-dev libgmock-dev \
-  libbenchmark-dev gnuplot-nox
+  libbenchmark-dev gnuplot-nox chromium
 
 .PHONY: deps build test test-release test-asan demo bench format format-check install clean example
 

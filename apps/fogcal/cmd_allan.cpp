@@ -36,9 +36,9 @@ void run(AllanArgs& a) {
   a.o.allan.overlap = a.full_overlap ? noise::AllanOverlap::full : noise::AllanOverlap::fast;
   // The ranges are checked here too, so that the messages name the command-line options.
   if (!(a.o.fit_tau_max_s > a.o.fit_tau_min_s)) {
-    throw_option_error("--fit-tau-min/--fit-tau-max",
-                       fmt::format("the fit range [{}, {}] s is empty", a.o.fit_tau_min_s,
-                                   a.o.fit_tau_max_s));
+    throw_option_error(
+        "--fit-tau-min/--fit-tau-max",
+        fmt::format("the fit range [{}, {}] s is empty", a.o.fit_tau_min_s, a.o.fit_tau_max_s));
   }
   if (!(a.in.end_s > a.in.start_s)) {
     throw_option_error("--start/--end",
@@ -67,9 +67,10 @@ void run(AllanArgs& a) {
 void register_allan(CLI::App& app) {
   auto a = std::make_shared<AllanArgs>();
   CLI::App* sub = app.add_subcommand(
-      "allan", "Noise identification from a static log: Allan deviation with confidence "
-               "intervals, the IEEE 952 5-term fit (N, B, K, Q, R) with bootstrap errors; the "
-               "JSON is also a --noise model file");
+      "allan",
+      "Noise identification from a static log: Allan deviation with confidence "
+      "intervals, the IEEE 952 5-term fit (N, B, K, Q, R) with bootstrap errors; the "
+      "JSON is also a --noise model file");
   sub->add_option("FILE", a->file,
                   "Static log: IMU CSV, PSINS .imu, PSINS binary, FRD increments or samples CSV")
       ->required()
@@ -110,7 +111,8 @@ void register_allan(CLI::App& app) {
                   "Fit only tau >= this (s): leave out what the power-law model does not describe")
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--fit-tau-max", a->o.fit_tau_max_s, "Fit only tau <= this (s)");
-  sub->add_option("--json", a->outputs.json, "Write the report as JSON (also a --noise model file)");
+  sub->add_option("--json", a->outputs.json,
+                  "Write the report as JSON (also a --noise model file)");
   sub->add_option("--csv", a->outputs.csv, "Write axis,tau_s,adev,ci_low,ci_high,edf rows");
   sub->add_option("--plot", a->outputs.plot,
                   "Write the log-log plot (F.png or F.svg, with F.csv and F.gp beside it)");

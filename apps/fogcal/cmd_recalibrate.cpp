@@ -8,10 +8,10 @@
 #include <fmt/format.h>
 
 #include "cli_options.hpp"
+#include "cli_progress.hpp"
 #include "commands.hpp"
 #include "fogcal/calib/recalibration.hpp"
 #include "fogcal/core/output_file.hpp"
-#include "fogcal/report/progress.hpp"
 
 namespace fogcal::cli {
 
@@ -23,6 +23,7 @@ struct RecalibrateArgs {
   bool strict = false, force = false;
   StaticDataOptions data;
   NoiseFlags noise;
+  ProgressFlags progress;
   calib::RecalibrationOptions o;
 };
 
@@ -39,7 +40,7 @@ void run(RecalibrateArgs& a, const CLI::App& sub) {
     require_in_range("--lat", a.lat_deg, -90.0, 90.0);
     data.positions.site = Geodetic::from_degrees(a.lat_deg, 0.0);
   }
-  report::ProgressReporter progress(stderr);
+  report::ProgressReporter progress(stderr, a.progress.options());
   const calib::RecalibrationReport r = calib::recalibrate(data, a.o, progress.counter(a.o.method));
   progress.finish();
   const std::string text = r.brief_report();
@@ -105,6 +106,7 @@ void register_recalibrate(CLI::App& app) {
   sub->add_option("--out", a->out, "Write the estimated coefficients JSON here");
   sub->add_flag("--strict", a->strict, "Exit with code 3 when there are warnings");
   sub->add_flag("--force", a->force, "Overwrite existing output files");
+  a->progress.add(*sub);
   sub->callback([a, sub] { run(*a, *sub); });
 }
 

@@ -32,7 +32,8 @@ std::pair<double, double> wilson(double p, int n) {
   const double z2 = kWilsonZ * kWilsonZ / n;
   const double centre = (p + z2 / 2.0) / (1.0 + z2);
   const double half = kWilsonZ * std::sqrt(p * (1.0 - p) / n + z2 / (4.0 * n)) / (1.0 + z2);
-  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+  // The interval holds p itself (rounding would leave 0 or 1 just outside).
+  return {std::clamp(centre - half, 0.0, p), std::clamp(centre + half, p, 1.0)};
 }
 
 // Cumulative horizontal distance along a track at each of its points.

@@ -38,16 +38,18 @@ bool gnuplot_available() {
   return std::system("gnuplot --version > /dev/null 2>&1") == 0;
 }
 
-namespace {
-
-std::string quote(const std::string& s) {
-  std::string out = "\"";
+std::string gnuplot_string(std::string_view s) {
+  // Single quotes: gnuplot substitutes `command` and expands escapes only inside double
+  // quotes; in single quotes the one special character is the quote itself, written twice.
+  std::string out = "'";
   for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
+    if (c == '\'') out += '\'';
+    out += c == '\n' || c == '\r' ? ' ' : c;  // a line break would end the command
   }
-  return out + "\"";
+  return out + "'";
 }
+
+namespace {
 
 std::string shell_quote(const std::string& s) {
   std::string out = "'";
@@ -158,8 +160,8 @@ std::string range(double lo, double hi) {
 std::string panel_script(const Figure& fig, const PanelColumns& pc, const std::string& csv_name) {
   std::string script;
   script += fmt::format("set key {}\nset grid\n", fig.key);
-  script += fmt::format("set title {}\nset xlabel {}\nset ylabel {}\n", quote(fig.title),
-                        quote(fig.xlabel), quote(fig.ylabel));
+  script += fmt::format("set title {}\nset xlabel {}\nset ylabel {}\n", gnuplot_string(fig.title),
+                        gnuplot_string(fig.xlabel), gnuplot_string(fig.ylabel));
   if (fig.log_x) script += "set logscale x\nset format x '10^{%L}'\n";
   if (fig.log_y) script += "set logscale y\nset format y '10^{%L}'\n";
   if (fig.equal_axes) script += "set size ratio -1\n";
@@ -174,7 +176,7 @@ std::string panel_script(const Figure& fig, const PanelColumns& pc, const std::s
     if (!std::isfinite(l.x) || !std::isfinite(l.y)) continue;
     script += fmt::format(
         "set label {} {} at {}{:.10g},{}{:.10g} {}{}{} offset {:.3g},{:.3g} front\n", i + 1,
-        quote(l.text), l.graph ? "graph " : "", l.x, l.graph ? "graph " : "", l.y, l.align,
+        gnuplot_string(l.text), l.graph ? "graph " : "", l.x, l.graph ? "graph " : "", l.y, l.align,
         l.color.empty() ? "" : fmt::format(" tc rgb '{}'", l.color),
         l.font_size > 0.0 ? fmt::format(" font ',{:.3g}'", l.font_size) : "", l.dx_char, l.dy_char);
   }
@@ -188,17 +190,17 @@ std::string panel_script(const Figure& fig, const PanelColumns& pc, const std::s
   if (!fig.xtics.empty()) {
     std::string tics;
     for (const Tic& t : fig.xtics) {
-      tics += fmt::format("{}{} {:.10g}", tics.empty() ? "" : ", ", quote(t.label), t.at);
+      tics += fmt::format("{}{} {:.10g}", tics.empty() ? "" : ", ", gnuplot_string(t.label), t.at);
     }
     script += fmt::format("set xtics ({})\nset grid noxtics ytics\n", tics);
   }
-  for (const auto& c : fig.extra_commands) script += c + "\n";
   script += "plot ";
   for (std::size_t s = 0; s < fig.series.size(); ++s) {
     const Series& ser = fig.series[s];
     const int c = pc.first[s];
     const std::string colour = ser.color.empty() ? "" : fmt::format(" lc rgb '{}'", ser.color);
-    const std::string title = ser.in_key ? "title " + quote(ser.name) : std::string("notitle");
+    const std::string title =
+        ser.in_key ? "title " + gnuplot_string(ser.name) : std::string("notitle");
     std::string with;
     if (ser.is_box()) {
       // Box and whiskers, then the median as a thick flat candlestick.
@@ -207,8 +209,9 @@ std::string panel_script(const Figure& fig, const PanelColumns& pc, const std::s
           "fs solid 0.2 border{8} {9}, \\\n     {10} using {0}:{3}:{3}:{3}:{3}:({6:.10g}) skip 1 "
           "with candlesticks lw {11:.3g}{8} fs empty border{8} notitle",
           c, c + 1, c + 2, c + 3, c + 4, c + 5, ser.box_width, ser.line_width, colour, title,
-          quote(csv_name), 2.0 * ser.line_width);
-      script += fmt::format("{}{} using {}", s ? ", \\\n     " : "", quote(csv_name), with);
+          gnuplot_string(csv_name), 2.0 * ser.line_width);
+      script +=
+          fmt::format("{}{} using {}", s ? ", \\\n     " : "", gnuplot_string(csv_name), with);
       continue;
     }
     if (ser.is_band()) {
@@ -221,7 +224,8 @@ std::string panel_script(const Figure& fig, const PanelColumns& pc, const std::s
       if (ser.point_size > 0.0) with += fmt::format(" ps {:.3g}", ser.point_size);
       with += colour;
     }
-    script += fmt::format("{}{} using {} {}", s ? ", \\\n     " : "", quote(csv_name), with, title);
+    script += fmt::format("{}{} using {} {}", s ? ", \\\n     " : "", gnuplot_string(csv_name),
+                          with, title);
   }
   script += "\n";
   return script;
@@ -246,13 +250,13 @@ void write_panels(const std::vector<const Figure*>& panels, const std::string& p
   script += fmt::format("set terminal {} size {},{} enhanced font 'Sans,10'{}\n",
                         svg ? "svg" : "pngcairo", width_px, height_px,
                         svg ? " background rgb 'white'" : "");
-  script += fmt::format("set output {}\n", quote(files.image.filename().string()));
+  script += fmt::format("set output {}\n", gnuplot_string(files.image.filename().string()));
   script += "set datafile separator ','\n";
   if (multiplot) {
     const int c = std::max(1, columns);
     const int r = (static_cast<int>(panels.size()) + c - 1) / c;
     script += fmt::format("set multiplot layout {},{}{}\n", r, c,
-                          page_title.empty() ? "" : " title " + quote(page_title));
+                          page_title.empty() ? "" : " title " + gnuplot_string(page_title));
   }
   for (std::size_t p = 0; p < panels.size(); ++p) {
     if (p > 0) {
@@ -287,15 +291,17 @@ void write_panels(const std::vector<const Figure*>& panels, const std::string& p
 }  // namespace
 
 FigureFiles figure_files(const fs::path& path) {
-  fs::path stem = path;
   FigureFiles f;
-  if (is_image_extension(path)) {
-    stem.replace_extension();
-    f.image = path;
-  } else {
-    f.image = path;
-    f.image += ".png";
+  if (path.empty()) return f;
+  if (!is_image_extension(path)) {
+    throw InputError(
+        fmt::format("figure '{}': the name must end in .png or .svg (the format "
+                    "follows the extension)",
+                    path.string()));
   }
+  fs::path stem = path;
+  stem.replace_extension();
+  f.image = path;
   f.csv = stem;
   f.csv += ".csv";
   f.script = stem;

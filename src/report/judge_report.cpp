@@ -7,6 +7,7 @@
 #include "fogcal/geo/earth.hpp"
 #include "fogcal/geo/units.hpp"
 #include "fogcal/report/figure_style.hpp"
+#include "fogcal/report/nav_report.hpp"
 
 namespace fogcal::report {
 
@@ -273,18 +274,10 @@ nlohmann::ordered_json judge_json(const judge::JudgeResult& r) {
                      {"median_difference_m", p.median_difference_m}});
   }
   j["pairwise"] = pairs;
-  auto h = nlohmann::ordered_json::object();
-  for (int i = 0; i < kNumCoefficients; ++i) {
-    h[std::string(kCoefficientNames[static_cast<std::size_t>(i)])] = {r.sensitivity.h(0, i),
-                                                                      r.sensitivity.h(1, i)};
-  }
-  j["linear_model"] = {
-      {"note",
-       "final (North, East) error per unit of each coefficient, measured at the truth on "
-       "the noise-free realisation by forward differences"},
-      {"at", r.sensitivity.at},
-      {"steps", coefficient_object(r.sensitivity.steps)},
-      {"H_m_per_unit", h}};
+  j["linear_model"] = sensitivity_json(
+      r.sensitivity,
+      "final (North, East) error per unit of each coefficient, measured at the truth on the "
+      "noise-free realisation by forward differences");
   return j;
 }
 

@@ -30,6 +30,15 @@ nlohmann::ordered_json navigate_json(const nav::NavigateResult& r) {
   return j;
 }
 
+nlohmann::ordered_json sensitivity_json(const nav::ErrorSensitivity& s, const std::string& note) {
+  auto h = nlohmann::ordered_json::object();
+  for (int i = 0; i < kNumCoefficients; ++i) {
+    h[std::string(kCoefficientNames[static_cast<std::size_t>(i)])] = {s.h(0, i), s.h(1, i)};
+  }
+  return {
+      {"note", note}, {"at", s.at}, {"steps", coefficient_object(s.steps)}, {"H_m_per_unit", h}};
+}
+
 nlohmann::ordered_json navigate_sets_json(const judge::LogVerdict& v,
                                           const std::vector<judge::CoefficientSet>& sets) {
   nlohmann::ordered_json j = navigate_json(v.runs.front());
@@ -49,16 +58,10 @@ nlohmann::ordered_json navigate_sets_json(const judge::LogVerdict& v,
   }
   j["sets"] = arr;
   if (v.sensitivity) {
-    auto h = nlohmann::ordered_json::object();
-    for (int i = 0; i < kNumCoefficients; ++i) {
-      h[std::string(kCoefficientNames[static_cast<std::size_t>(i)])] = {v.sensitivity->h(0, i),
-                                                                        v.sensitivity->h(1, i)};
-    }
-    j["linear_model"] = {{"note",
-                          "final (North, East) error per unit of each coefficient, "
-                          "measured on this log at the first set by forward differences"},
-                         {"at", v.sensitivity->at},
-                         {"H_m_per_unit", h}};
+    j["linear_model"] =
+        sensitivity_json(*v.sensitivity,
+                         "final (North, East) error per unit of each coefficient, measured on "
+                         "this log at the first set by forward differences");
   }
   return j;
 }

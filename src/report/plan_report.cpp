@@ -50,7 +50,7 @@ nlohmann::ordered_json plan_json(const calib::PlanResult& r) {
   const calib::PlanOptions& o = r.options;
   nlohmann::ordered_json j;
   j["site"] = {{"lat_deg", o.site.lat_deg()}, {"lon_deg", o.site.lon_deg()}, {"h_m", o.site.h_m}};
-  j["preset"] = coefficient_object(o.preset.v);
+  j["preset"] = o.preset;
   j["noise"] = noise::to_json(o.noise.model());
   j["sf_jitter_ppm"] = o.noise.sf_jitter_ppm;
   j["transition_s"] = o.transition_s;

@@ -332,12 +332,12 @@ void section_rate_check(Document& doc, const ReproduceResult& r) {
     return;
   }
   doc.paragraph(fmt::format(
-      "The static Monte Carlo runs at {:.0f} Hz instead of the bench's {:.0f} Hz (10 times less "
-      "work). On a static bench the rate only changes the integration of constant rates; the "
-      "noise-free 24 h errors of every set at both rates differ by at most {:.3f} % ({:.1f} m), "
-      "{} the 1 % allowed ({:.1f} s for the check).",
-      c.reduced_rate_hz, c.full_rate_hz, 100.0 * c.max_relative, c.max_absolute_m,
-      c.max_relative < kRateTolerance ? "within" : "NOT within", c.wall_s));
+      "The static Monte Carlo runs at {:.0f} Hz instead of the bench's {:.0f} Hz ({:.0f} times "
+      "fewer samples). On a static bench the rate only changes the integration of constant "
+      "rates; the noise-free 24 h errors of every set at both rates differ by at most {:.3f} % "
+      "({:.1f} m), {} the 1 % allowed ({:.1f} s for the check).",
+      c.reduced_rate_hz, c.full_rate_hz, c.full_rate_hz / c.reduced_rate_hz, 100.0 * c.max_relative,
+      c.max_absolute_m, c.max_relative < kRateTolerance ? "within" : "NOT within", c.wall_s));
   Table t;
   t.header = {"set", fmt::format("noise-free error at {:.0f} Hz (nmi)", c.full_rate_hz),
               fmt::format("at {:.0f} Hz (nmi)", c.reduced_rate_hz), "difference (%)"};

@@ -232,6 +232,48 @@ TEST_F(CliNavigate, TrueCoefficientsNavigateCloseToTheTruthAndABiasDoesWorse) {
   EXPECT_GT(b["final_position_error_m"].get<double>(), true_final);
 }
 
+// Several sets on one log (read once): every set reported with the linear model's prediction
+// and its propagated uncertainty; --plot honours the extension asked for.
+TEST_F(CliNavigate, SeveralSetsOnOneLogWithPredictionsAndSvgPlots) {
+  const Scenario sc = scenario();
+  const std::string common = "navigate " + path("imu.csv") + " --align static --align-s " +
+                             fmt::format("{}", sc.align_s) + " --reference " + path("truth.csv");
+  const auto r =
+      run_cli(common + " --coefficients " + path("now.json") + "," + path("biased.json") +
+              " --json " + path("multi.json") + " --plot " + path("multi.svg"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("2 coefficient set(s)"), std::string::npos) << r.output;
+  const nlohmann::json j = nlohmann::json::parse(slurp(path("multi.json")));
+  ASSERT_EQ(j["sets"].size(), 2u);
+  EXPECT_EQ(j["sets"][0]["name"], "now");
+  EXPECT_EQ(j["sets"][1]["name"], "biased");
+  for (const auto& s : j["sets"]) {
+    ASSERT_TRUE(s.contains("predicted_final_error_m")) << s.dump();
+    EXPECT_TRUE(s["predicted_final_error_m"]["mean"].is_number());
+    EXPECT_GE(s["predicted_final_error_m"]["std"].get<double>(), 0.0);
+  }
+  // The model is anchored at the first set's measured error, so the first set's prediction is
+  // its own error; the biased set is predicted worse, as it measures.
+  EXPECT_NEAR(j["sets"][0]["predicted_final_error_m"]["mean"].get<double>(),
+              j["sets"][0]["final_position_error_m"].get<double>(), 1e-6);
+  EXPECT_GT(j["sets"][1]["final_position_error_m"].get<double>(),
+            j["sets"][0]["final_position_error_m"].get<double>());
+  EXPECT_GT(j["sets"][1]["predicted_final_error_m"]["mean"].get<double>(),
+            j["sets"][0]["predicted_final_error_m"]["mean"].get<double>());
+  EXPECT_NE(r.output.find("linear model"), std::string::npos) << r.output;
+  EXPECT_TRUE(j.contains("linear_model"));
+  // The SVG asked for, not multi.svg.png; the trajectory figure beside it in the same format.
+  EXPECT_NE(slurp(path("multi.svg")).find("<svg"), std::string::npos);
+  EXPECT_FALSE(fs::exists(path("multi.svg.png")));
+  EXPECT_NE(slurp(path("multi_trajectory.svg")).find("<svg"), std::string::npos);
+  // Any other extension is refused before the log is read.
+  const auto bad =
+      run_cli(common + " --coefficients " + path("now.json") + " --plot " + path("multi_plot"));
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.output.find(".png or .svg"), std::string::npos) << bad.output;
+  EXPECT_FALSE(fs::exists(path("multi_plot.png")));
+}
+
 TEST_F(CliNavigate, NoiseFreeLogNavigatesExactlyWithTheTrueCoefficients) {
   // Without sensor errors the true coefficients undo the FOG model exactly: centimetres, while
   // a 0.1 deg/h bias error shows up once the turn has moved it off the aligned heading.

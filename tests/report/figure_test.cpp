@@ -1,6 +1,7 @@
 // write_figure: image format by extension, bands, labels, log axes, multi-panel pages.
 #include "fogcal/report/figure.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -68,7 +69,7 @@ TEST_F(FigureTest, SvgAndPngByExtensionWithBandAndLabels) {
   const std::string gp = slurp(dir_ / "f.gp");
   for (const char* s :
        {"set terminal svg", "set logscale x", "set logscale y", "filledcurves", "notitle", "dt 2",
-        "lc rgb '#0072B2'", "set label 1 \"N −1/2\" at 10,0.4", "at graph 0.98,graph 0.95 right"}) {
+        "lc rgb '#0072B2'", "set label 1 'N −1/2' at 10,0.4", "at graph 0.98,graph 0.95 right"}) {
     EXPECT_NE(gp.find(s), std::string::npos) << s << "\n" << gp;
   }
   write_figure(loglog(), dir_ / "g.png", false);
@@ -79,7 +80,7 @@ TEST_F(FigureTest, SvgAndPngByExtensionWithBandAndLabels) {
   EXPECT_NO_THROW(write_figure(loglog(), dir_ / "g.png", true));
 }
 
-TEST_F(FigureTest, StemWithoutImageExtensionStaysPng) {
+TEST_F(FigureTest, NameWithoutImageExtensionIsRefused) {
   Figure f;
   f.title = "plain";
   Series s;
@@ -87,13 +88,56 @@ TEST_F(FigureTest, StemWithoutImageExtensionStaysPng) {
   s.x = {0, 1, 2};
   s.y = {1, 2, std::nan("")};  // non-finite values become empty fields
   f.series = {s};
-  write_figure(f, dir_ / "fig6_static_error", false);
+  // The format follows the extension; any other name is refused, never renamed to .png.
+  EXPECT_THROW(write_figure(f, dir_ / "fig6_static_error", false), InputError);
+  EXPECT_THROW(write_figure(f, dir_ / "fig6.jpg", false), InputError);
+  EXPECT_THROW(figure_files(dir_ / "a.b"), InputError);
+  EXPECT_TRUE(fs::is_empty(dir_));
+  EXPECT_TRUE(figure_files("").image.empty());
+  write_figure(f, dir_ / "fig6_static_error.png", false);
   EXPECT_TRUE(fs::exists(dir_ / "fig6_static_error.png"));
-  EXPECT_TRUE(fs::exists(dir_ / "fig6_static_error.csv"));
   EXPECT_EQ(slurp(dir_ / "fig6_static_error.csv"), "s:x,s:y\n0,1\n1,2\n2,\n");
-  const FigureFiles files = figure_files(dir_ / "a.b");
-  EXPECT_EQ(files.image, dir_ / "a.b.png");
+  const FigureFiles files = figure_files(dir_ / "a.b.svg");
+  EXPECT_EQ(files.image, dir_ / "a.b.svg");
   EXPECT_EQ(files.csv, dir_ / "a.b.csv");
+  EXPECT_EQ(files.script, dir_ / "a.b.gp");
+}
+
+TEST(GnuplotString, SingleQuotedWithQuotesDoubled) {
+  EXPECT_EQ(gnuplot_string("plain"), "'plain'");
+  EXPECT_EQ(gnuplot_string("it's"), "'it''s'");
+  EXPECT_EQ(gnuplot_string("a \"b\" `c` \\n"), "'a \"b\" `c` \\n'");
+  EXPECT_EQ(gnuplot_string("two\nlines"), "'two lines'");
+}
+
+// A title, legend entry, label or file name with backquotes is text: gnuplot runs `...` only
+// inside double-quoted strings, and every text goes in single-quoted.
+TEST_F(FigureTest, BackquotesInTitlesAndFileNamesRunNothing) {
+  const fs::path marker = dir_ / "pwned";
+  const std::string cmd = "`touch " + marker.string() + "`";
+  Figure f = loglog();
+  f.title = "title " + cmd + " it's \"quoted\"";
+  f.xlabel = "x " + cmd;
+  f.ylabel = "y $(touch " + marker.string() + ")";
+  f.series[1].name = "series " + cmd;
+  f.labels.push_back({"label " + cmd, 10, 0.2, "", "left", 0, 0});
+  f.xtics = {{1, "tic " + cmd}, {10, "ten"}};
+  // gnuplot runs in the figure's folder: a relative `touch pwned` would land in dir_ too.
+  const fs::path odd = dir_ / "odd `touch pwned` 'name'.png";
+  write_figure(f, odd, false);
+  EXPECT_TRUE(fs::exists(odd));
+  EXPECT_FALSE(fs::exists(marker)) << "a backquoted command ran";
+  const std::string gp = slurp(dir_ / "odd `touch pwned` 'name'.gp");
+  EXPECT_NE(gp.find("set title 'title `touch"), std::string::npos) << gp;
+  EXPECT_NE(gp.find("it''s \"quoted\"'"), std::string::npos) << gp;
+  EXPECT_NE(gp.find("'name''.png'"), std::string::npos) << gp;
+  FigurePage page;
+  page.title = "page " + cmd;
+  page.panels = {f, loglog()};
+  write_figure(page, dir_ / "page.svg", false);
+  EXPECT_TRUE(fs::exists(dir_ / "page.svg"));
+  EXPECT_FALSE(fs::exists(dir_ / "page.svg.png"));
+  EXPECT_FALSE(fs::exists(marker)) << "a backquoted command ran";
 }
 
 TEST_F(FigureTest, PageIsOneImageWithPanels) {

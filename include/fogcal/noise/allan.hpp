@@ -54,8 +54,8 @@ namespace fogcal::noise {
 
 enum class AllanKind { overlapping, modified, total };
 inline constexpr EnumTable<AllanKind, 3> kAllanKindNames{{{AllanKind::overlapping, "overlapping"},
-                                                         {AllanKind::modified, "modified"},
-                                                         {AllanKind::total, "total"}}};
+                                                          {AllanKind::modified, "modified"},
+                                                          {AllanKind::total, "total"}}};
 enum class AllanOverlap { fast, full };
 
 std::string_view to_string(AllanKind kind);

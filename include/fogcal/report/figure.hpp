@@ -2,9 +2,12 @@
 /// Figures through gnuplot, each written beside the CSV behind it. A `Figure` holds named
 /// series (x, y columns; a band holds x, y_low, y_high), text labels and axis settings; a
 /// `FigurePage` stacks several figures as panels of one image (gnuplot multiplot).
-/// `write_figure` writes `<stem>.csv`, `<stem>.gp` and runs gnuplot to make the image:
-/// `<stem>.png`, or the path itself when it ends in `.png` or `.svg` (the terminal follows the
-/// extension: pngcairo or svg). Throws InputError when gnuplot is missing or fails.
+/// `write_figure` writes `<stem>.csv`, `<stem>.gp` and runs gnuplot to make the image: the
+/// path itself, which must end in `.png` or `.svg` (the terminal follows the extension:
+/// pngcairo or svg; any other name is refused with InputError, never renamed). Throws
+/// InputError when gnuplot is missing or fails. Every text (titles, labels, legend entries,
+/// file names) goes into the script as a single-quoted gnuplot string (gnuplot_string), so a
+/// backquote or a double quote in a title or file name is text, never a shell command.
 ///
 /// Series kinds:
 ///   lines / points / linespoints   y(x); `color`, `dash`, `line_width`, `point_type`,
@@ -109,8 +112,7 @@ struct Figure {
   std::vector<Series> series;
   std::vector<Label> labels;
   std::vector<LineSegment> lines;
-  std::vector<Tic> xtics;                   ///< non-empty: only these labelled tics on x
-  std::vector<std::string> extra_commands;  ///< raw gnuplot lines (e.g. arrows), optional
+  std::vector<Tic> xtics;  ///< non-empty: only these labelled tics on x
 };
 
 /// Several figures on one image, `columns` per row (gnuplot multiplot). The image size is
@@ -123,7 +125,11 @@ struct FigurePage {
   int height_px = 0;
 };
 
-/// The three files of a figure written for `path` (see the file comment).
+/// `s` as a single-quoted gnuplot string literal ('' for a quote; line breaks as spaces).
+std::string gnuplot_string(std::string_view s);
+
+/// The three files of a figure written for `path` (see the file comment); all empty for an
+/// empty path, InputError for a path not ending in .png or .svg.
 struct FigureFiles {
   std::filesystem::path csv, script, image;
 };

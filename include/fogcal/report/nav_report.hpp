@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "fogcal/judge/log_verdict.hpp"
+#include "fogcal/nav/error_sensitivity.hpp"
 #include "fogcal/nav/navigate.hpp"
 
 namespace fogcal::report {
@@ -17,9 +18,13 @@ namespace fogcal::report {
 /// final_north_error_m, final_east_error_m, final_position_error_nmi, error_reference, wall_s.
 nlohmann::ordered_json navigate_json(const nav::NavigateResult& r);
 
+/// The linear error model (nav/error_sensitivity.hpp) as {note, at (the coefficients it was
+/// measured at), steps (the forward-difference steps), H_m_per_unit {name: [North, East]}}.
+nlohmann::ordered_json sensitivity_json(const nav::ErrorSensitivity& s, const std::string& note);
+
 /// Several sets on one log: the first set's summary keys at the top (as navigate_json), then
 /// sets [{name, source, covariance_from, <summary keys>, predicted_final_error_m {mean, std}}]
-/// and linear_model {at, H_m_per_unit} when predicted.
+/// and linear_model (sensitivity_json) when predicted.
 nlohmann::ordered_json navigate_sets_json(const judge::LogVerdict& v,
                                           const std::vector<judge::CoefficientSet>& sets);
 
