@@ -64,7 +64,7 @@ void register_reproduce(CLI::App& app) {
   sub->add_option("--seed", o.seed, "Master seed")->capture_default_str();
   sub->add_option("--threads", o.threads, "Threads (0 = all cores)")->capture_default_str();
   sub->add_flag("--quick", o.quick,
-                "20 Table 3 runs, 8 navigation realisations, no sample-rate check");
+                "12 Table 3 runs, 5 navigation realisations, no sample-rate check");
   sub->add_option("--static-hours", o.static_hours, "Static navigation time, h (the paper: 24)")
       ->capture_default_str();
   sub->add_option("--static-rate-hz", o.static_rate_hz,

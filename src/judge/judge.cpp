@@ -210,17 +210,14 @@ JudgeResult judge(const JudgeOptions& o, const std::vector<CoefficientSet>& give
   res.origin = spec.origin;
 
   // 1. The noise-free realisation: every set, the truth and its 12 perturbations (the linear
-  // model's H) in one pass.
+  // model's H) in one pass; run as one more task beside the noisy realisations (it is the
+  // longest single task, so it starts first).
   const std::array<double, kNumCoefficients> steps = nav::sensitivity_steps(o.truth);
   std::vector<ImuCoefficients> all = coefficients_of(sets);
   const ImuCoefficients truth{o.truth, std::nullopt};
   all.push_back(truth);
   for (const auto& p : nav::perturbed_sets(truth, steps)) all.push_back(p);
-  std::vector<nav::NavigateResult> nf =
-      navigate_noise_free(spec, o.truth, all, nav, &res.truth_track);
-  const std::vector<nav::NavigateResult> perturbed(
-      nf.begin() + static_cast<std::ptrdiff_t>(sets.size()) + 1, nf.end());
-  res.sensitivity = nav::error_sensitivity(o.truth, nf[sets.size()], perturbed, steps);
+  std::vector<nav::NavigateResult> nf;
 
   // 2. The noisy realisations, in parallel; each navigated with every set.
   const std::vector<ImuCoefficients> coefficients = coefficients_of(sets);
@@ -229,31 +226,42 @@ JudgeResult judge(const JudgeOptions& o, const std::vector<CoefficientSet>& give
   std::vector<TrajectoryLog> tracks(sets.size());
   std::atomic<int> done{0};
   std::mutex progress_mutex;
+  const auto realisation = [&](int r) {
+    ImuSimOptions sim = o.simulation;
+    sim.now = o.truth;
+    sim.seed = derive_seed(o.seed, static_cast<std::uint64_t>(r));
+    sim.gnss.enabled = moving;
+    const ImuSimResult log = simulate_imu(spec, sim);
+    nav::NavigateOptions n = nav;
+    n.keep_trajectory = r == 0;
+    std::vector<nav::NavigateResult> runs =
+        nav::navigate_each(log.imu, coefficients, n, moving ? &log.gnss : nullptr);
+    const auto ri = static_cast<std::size_t>(r);
+    for (std::size_t s = 0; s < sets.size(); ++s) {
+      errors[ri][s] = std::move(runs[s].errors);
+      if (r == 0) tracks[s] = std::move(runs[s].trajectory);
+    }
+    if (r == 0) res.reference = log.gnss;
+    const int d = ++done;
+    if (progress) {
+      const std::lock_guard<std::mutex> lock(progress_mutex);
+      progress(d, o.runs);
+    }
+  };
   tbb::task_arena arena(o.threads > 0 ? o.threads : tbb::task_arena::automatic);
   arena.execute([&] {
-    tbb::parallel_for(0, o.runs, [&](int r) {
-      ImuSimOptions sim = o.simulation;
-      sim.now = o.truth;
-      sim.seed = derive_seed(o.seed, static_cast<std::uint64_t>(r));
-      sim.gnss.enabled = moving;
-      const ImuSimResult log = simulate_imu(spec, sim);
-      nav::NavigateOptions n = nav;
-      n.keep_trajectory = r == 0;
-      std::vector<nav::NavigateResult> runs =
-          nav::navigate_each(log.imu, coefficients, n, moving ? &log.gnss : nullptr);
-      const auto ri = static_cast<std::size_t>(r);
-      for (std::size_t s = 0; s < sets.size(); ++s) {
-        errors[ri][s] = std::move(runs[s].errors);
-        if (r == 0) tracks[s] = std::move(runs[s].trajectory);
-      }
-      if (r == 0) res.reference = log.gnss;
-      const int d = ++done;
-      if (progress) {
-        const std::lock_guard<std::mutex> lock(progress_mutex);
-        progress(d, o.runs);
+    // Task 0 is the noise-free pass, task r + 1 realisation r; every task writes its own slots.
+    tbb::parallel_for(0, o.runs + 1, [&](int task) {
+      if (task == 0) {
+        nf = navigate_noise_free(spec, o.truth, all, nav, &res.truth_track);
+      } else {
+        realisation(task - 1);
       }
     });
   });
+  const std::vector<nav::NavigateResult> perturbed(
+      nf.begin() + static_cast<std::ptrdiff_t>(sets.size()) + 1, nf.end());
+  res.sensitivity = nav::error_sensitivity(o.truth, nf[sets.size()], perturbed, steps);
 
   // 3. Statistics per set and per pair.
   const std::vector<double> distance = cumulative_distance(res.truth_track);

@@ -22,8 +22,8 @@ enum Stream : std::uint64_t {
   kDriftedStudy = 6
 };
 
-constexpr int kQuickTable3Runs = 20;
-constexpr int kQuickNavRuns = 8;
+constexpr int kQuickTable3Runs = 12;
+constexpr int kQuickNavRuns = 5;
 constexpr double kSignificantM = 10.0;  // the rate check compares errors above this
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {

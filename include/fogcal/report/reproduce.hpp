@@ -40,7 +40,7 @@ namespace fogcal::report {
 struct ReproduceOptions {
   int runs = 100;          ///< Monte Carlo runs of each Table 3 study
   std::uint64_t seed = 1;  ///< master seed
-  /// 20 Table 3 runs, 8 navigation realisations, no sample-rate check (tests, demos).
+  /// 12 Table 3 runs, 5 navigation realisations, no sample-rate check (tests, demos).
   bool quick = false;
   double static_hours = judge::kStaticHours;  ///< navigation time of the static run, h
   int nav_runs = 30;                          ///< noise realisations per navigation experiment
@@ -51,8 +51,8 @@ struct ReproduceOptions {
   std::string command_line;  ///< stamped at the top of the report
   void validate() const;     ///< OptionError naming the field
 
-  int table3_runs() const;      ///< runs, or 20 with quick
-  int navigation_runs() const;  ///< nav_runs, or 8 with quick
+  int table3_runs() const;      ///< runs, or 12 with quick
+  int navigation_runs() const;  ///< nav_runs, or 5 with quick
 };
 
 /// The drift applied to the presets to make the "now" coefficients [choice]: scale factors
