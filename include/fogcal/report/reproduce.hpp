@@ -17,7 +17,7 @@
 ///    (judge/judge.hpp): Table 5 / Fig. 6 on the 24 h static bench (self-aligned), Table 6 /
 ///    Fig. 7 on the lake run (moored alignment, DGPS reference), each over `nav_runs` noise
 ///    realisations.
-/// 3. The sample-rate check: the static Monte Carlo runs at `static_rate_hz` (10 Hz) instead of
+/// 3. The sample-rate check: the static Monte Carlo runs at `static_rate_hz` (5 Hz) instead of
 ///    the bench's 100 Hz; the noise-free 24 h errors of every set at both rates are compared.
 /// Every random stream derives from one master seed.
 #pragma once
@@ -46,7 +46,7 @@ struct ReproduceOptions {
   int nav_runs = 30;                          ///< noise realisations per navigation experiment
   /// Sample rate of the static navigation Monte Carlo, Hz (the bench log: 100 Hz). The report
   /// shows that it leaves the noise-free 24 h errors unchanged (< 1 %).
-  double static_rate_hz = 10.0;
+  double static_rate_hz = 5.0;
   int threads = 0;           ///< 0 = all cores
   std::string command_line;  ///< stamped at the top of the report
   void validate() const;     ///< OptionError naming the field
