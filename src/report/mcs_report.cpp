@@ -84,7 +84,7 @@ nlohmann::ordered_json mcs_study_json(const McsStudyResult& r) {
   nlohmann::ordered_json methods = nlohmann::ordered_json::object();
   for (const auto& m : r.methods) {
     nlohmann::ordered_json mj;
-    mj["parameters"] = coef_object(m.mc.stats.mean);
+    mj["parameters"] = Coefficients{m.mc.stats.mean};  // the mean estimate: a coefficient set
     mj["std"] = coef_object(m.mc.stats.std);
     mj["rmse"] = coef_object(m.mc.stats.rmse);
     mj["relative_error"] = coef_object(m.mc.stats.relative_error);

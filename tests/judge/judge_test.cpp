@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "fogcal/core/error.hpp"
+#include "judge_test_util.hpp"
 
 namespace fogcal::judge {
 namespace {
@@ -24,15 +25,7 @@ JudgeOptions short_bench(int runs, int threads) {
   return o;
 }
 
-// A set whose biases are off by `dph` deg/h on every axis.
-CoefficientSet biased_set(const std::string& name, double dph) {
-  CoefficientSet s;
-  s.name = name;
-  s.source = "test";
-  s.coefficients.gyro = Coefficients::paper_preset();
-  for (int i : {wxo, wyo, wzo}) s.coefficients.gyro[i] += dph;
-  return s;
-}
+using testing::biased_set;
 
 TEST(JudgeDistribution, MeanStdAndQuantiles) {
   const Distribution d = distribution({4.0, 1.0, 3.0, 2.0, 5.0});

@@ -6,17 +6,12 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "../judge/judge_test_util.hpp"
+
 namespace fogcal::report {
 namespace {
 
-judge::CoefficientSet biased_set(const std::string& name, double dph) {
-  judge::CoefficientSet s;
-  s.name = name;
-  s.source = "test";
-  s.coefficients.gyro = Coefficients::paper_preset();
-  for (int i : {wxo, wyo, wzo}) s.coefficients.gyro[i] += dph;
-  return s;
-}
+using judge::testing::biased_set;
 
 TEST(JudgeReport, JsonHasTheDocumentedKeys) {
   judge::JudgeOptions o;
