@@ -47,9 +47,10 @@ void run(JudgeArgs& a, const CLI::App& sub) {
     fmt::print("wrote {}\n", a.json);
   }
   if (!a.plot.empty()) {
-    report::write_figure(report::judge_figure(r, fmt::format("fogcal judge: {}, {} realisations",
-                                                             r.trajectory, r.runs)),
-                         plot.image, a.force);
+    report::write_figure(
+        report::judge_figure(r, fmt::format("fogcal judge: {}, {} realisations",
+                                            report::gnuplot_literal(r.trajectory), r.runs)),
+        plot.image, a.force);
     fmt::print("wrote {}\n", plot.image.string());
   }
 }

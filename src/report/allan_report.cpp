@@ -224,18 +224,6 @@ FitConsistency consistency_of(const noise::AllanCurve& fitted, const noise::Alla
 
 // --- Text helpers ------------------------------------------------------------------------
 
-// Escapes gnuplot's enhanced-text characters of a literal (file names in titles).
-std::string literal(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '_' || c == '^' || c == '{' || c == '}' || c == '@' || c == '&' || c == '~') {
-      out += '\\';
-    }
-    out += c;
-  }
-  return out;
-}
-
 std::string sensor_name(AllanAxis a) {
   return is_gyro(a) ? "gyro" : "accelerometer";
 }
@@ -612,7 +600,7 @@ FigurePage allan_figure(const AllanReport& r) {
         r.options.allan.kind == noise::AllanKind::overlapping
             ? (r.options.allan.overlap == noise::AllanOverlap::fast ? ", fast" : ", full")
             : "",
-        literal(std::filesystem::path(r.input).filename().string()),
+        gnuplot_literal(std::filesystem::path(r.input).filename().string()),
         fmt::format("{:.1f}", 100.0 * r.options.allan.confidence));
     f.xlabel = "τ (s)";
     f.ylabel = fmt::format("σ(τ) ({})", u.display_unit);

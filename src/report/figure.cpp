@@ -38,6 +38,18 @@ bool gnuplot_available() {
   return std::system("gnuplot --version > /dev/null 2>&1") == 0;
 }
 
+std::string gnuplot_literal(std::string_view s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '_' || c == '^' || c == '{' || c == '}' || c == '@' || c == '&' || c == '~' ||
+        c == '\\') {
+      out += '\\';
+    }
+    out += c;
+  }
+  return out;
+}
+
 std::string gnuplot_string(std::string_view s) {
   // Single quotes: gnuplot substitutes `command` and expands escapes only inside double
   // quotes; in single quotes the one special character is the quote itself, written twice.

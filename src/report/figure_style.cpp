@@ -48,8 +48,8 @@ MethodStyle method_style(std::string_view name) {
   std::size_t h = 0;
   for (char c : key) h = h * 31 + static_cast<unsigned char>(c);
   const int pt = kPoints[h % kPoints.size()];
-  return {std::string(name),
-          std::string(name),
+  return {gnuplot_literal(name),
+          gnuplot_literal(name),
           std::string(kOkabeIto[kColours[h % kColours.size()]]),
           pt,
           pt,

@@ -49,7 +49,7 @@ FigurePage position_error_figure(const std::vector<std::string>& names,
     for (std::size_t i = 0; i < errors.size(); ++i) {
       Series s;
       const std::string name = i < names.size() ? names[i] : "run";
-      s.name = name;
+      s.name = method_style(name).label;
       apply_style(s, name);
       const nav::PositionErrors& e = *errors[i];
       for (std::size_t k = 0; k < e.t_s.size(); ++k) {
@@ -75,7 +75,7 @@ Figure trajectory_figure(const std::vector<std::string>& names,
   double x_lo = 0.0, x_hi = 0.0, y_lo = 0.0, y_hi = 0.0;
   auto add = [&](const TrajectoryLog& log, const std::string& name) {
     Series s;
-    s.name = name == "reference" ? "reference (position truth)" : name;
+    s.name = name == "reference" ? "reference (position truth)" : method_style(name).label;
     apply_style(s, name);
     for (const auto& p : log.points()) {
       s.x.push_back(wgs84::kA * (p.pos.lon_rad - origin.lon_rad) * c);

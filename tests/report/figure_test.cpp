@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "fogcal/core/error.hpp"
+#include "fogcal/report/figure_style.hpp"
 
 namespace fogcal::report {
 namespace {
@@ -101,6 +102,16 @@ TEST_F(FigureTest, NameWithoutImageExtensionIsRefused) {
   EXPECT_EQ(files.image, dir_ / "a.b.svg");
   EXPECT_EQ(files.csv, dir_ / "a.b.csv");
   EXPECT_EQ(files.script, dir_ / "a.b.gp");
+}
+
+// User names (file stems) are shown as they are: no subscript for "stale_preset".
+TEST(GnuplotLiteral, EscapesEnhancedTextInUserNames) {
+  EXPECT_EQ(gnuplot_literal("stale_preset"), "stale\\_preset");
+  EXPECT_EQ(gnuplot_literal("a^b{c}@d&e~f\\g"), "a\\^b\\{c\\}\\@d\\&e\\~f\\\\g");
+  EXPECT_EQ(method_style("my_set").label, "my\\_set");
+  EXPECT_EQ(method_style("my_set").short_label, "my\\_set");
+  EXPECT_EQ(method_style("NAFSA").label, method_style("nafsa").label);
+  EXPECT_EQ(method_style("conventional").color, method_style("turntable").color);
 }
 
 TEST(GnuplotString, SingleQuotedWithQuotesDoubled) {

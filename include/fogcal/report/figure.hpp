@@ -125,6 +125,11 @@ struct FigurePage {
   int height_px = 0;
 };
 
+/// `s` shown as it is in gnuplot's enhanced text: _ ^ { } @ & ~ and \ escaped (names that come
+/// from users, such as file stems, so that "stale_preset" is not set as "stale" + subscript).
+/// Figure texts are enhanced text otherwise (σ_{min} is a subscript).
+std::string gnuplot_literal(std::string_view s);
+
 /// `s` as a single-quoted gnuplot string literal ('' for a quote; line breaks as spaces).
 std::string gnuplot_string(std::string_view s);
 

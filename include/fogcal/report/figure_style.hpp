@@ -22,7 +22,8 @@ struct MethodStyle {
   int dash = 0;             ///< line dash type (0 solid)
 };
 
-/// The style of `name` (an unknown name gets a grey style with a marker of its own).
+/// The style of `name` (an unknown name, e.g. a user's file stem, gets a palette colour and a
+/// marker of its own, and its labels are the name escaped for gnuplot's enhanced text).
 MethodStyle method_style(std::string_view name);
 
 /// Applies the style to a series (colour, marker, dash; `open` for the open marker).
