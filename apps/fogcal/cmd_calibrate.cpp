@@ -9,10 +9,10 @@
 #include <fmt/format.h>
 
 #include "cli_options.hpp"
+#include "cli_progress.hpp"
 #include "commands.hpp"
 #include "fogcal/calib/imu_calibration.hpp"
 #include "fogcal/core/output_file.hpp"
-#include "fogcal/report/progress_bar.hpp"
 #include "imu_flags.hpp"
 
 namespace fogcal::cli {
@@ -24,14 +24,19 @@ struct CalibrateArgs {
   double lat_deg = std::nan(""), height_m = 0.0;
   std::vector<std::string> sources{"norm", "vertical", "rotation"};
   bool strict = false, force = false, hold_quadratic = false;
+  ProgressFlags progress;
   NoiseFlags noise;
   AccelNoiseFlags accel_noise;
   calib::ImuCalibrationOptions o;
 };
 
 void run(CalibrateArgs& a, const CLI::App& sub) {
+  std::vector<std::filesystem::path> outputs;
   for (const std::string& p : {a.json, a.out, a.table}) {
-    if (!p.empty()) check_output_path(p, a.force);
+    if (!p.empty()) outputs.emplace_back(p);
+  }
+  if (OutputTransaction* tx = OutputTransaction::active()) {
+    tx->declare(outputs, a.force, "--json/--out/--table");
   }
   a.o.sources = calib::SourceSet::parse(a.sources, "--sources");
   if (!std::isnan(a.lat_deg)) a.o.site = Geodetic::from_degrees(a.lat_deg, 0.0, a.height_m);
@@ -39,11 +44,10 @@ void run(CalibrateArgs& a, const CLI::App& sub) {
   a.o.solve.lm.noise = a.noise.options(sub);
   a.o.solve.accel_noise = a.accel_noise.options(sub, a.noise.file);
   a.o.solve.estimate_quadratic = !a.hold_quadratic;
-  report::ProgressBar bar("calibrate");
-  const calib::ImuCalibrationReport r = calib::calibrate_imu_file(a.file, a.o, [&](double f) {
-    std::fputs(bar.update(static_cast<int>(std::lround(100.0 * f)), 100).c_str(), stderr);
-  });
-  std::fputs(bar.finish().c_str(), stderr);
+  report::ProgressReporter progress(stderr, a.progress.options());
+  const calib::ImuCalibrationReport r =
+      calib::calibrate_imu_file(a.file, a.o, progress.fraction("calibrate"));
+  progress.finish();
   const std::string text = r.brief_report();
   fmt::print("{}", text);
   if (!a.json.empty()) write_text_file(a.json, r.to_json().dump(2) + "\n", a.force);
@@ -87,6 +91,7 @@ void register_calibrate(CLI::App& app) {
   sub->add_option("--table", a->table, "Write the text report (markdown) here");
   sub->add_flag("--strict", a->strict, "Exit with code 3 when there are warnings");
   sub->add_flag("--force", a->force, "Overwrite existing output files");
+  a->progress.add(*sub);
   sub->callback([a, sub] { run(*a, *sub); });
 }
 

@@ -11,6 +11,7 @@
 #include "fogcal/core/error.hpp"
 #include "fogcal/core/input_file.hpp"
 #include "fogcal/core/output_file.hpp"
+#include "fogcal/report/build_info.hpp"
 
 namespace {
 
@@ -39,9 +40,20 @@ void check_seeds(CLI::App& app) {
   for (CLI::App* sub : app.get_subcommands({})) check_seeds(*sub);
 }
 
+std::string g_invocation;
+
 }  // namespace
 
+const std::string& fogcal::cli::invocation() {
+  return g_invocation;
+}
+
 int main(int argc, char** argv) {
+  for (int i = 0; i < argc; ++i) {
+    const std::string arg = i == 0 ? std::string("fogcal") : std::string(argv[i]);
+    const bool plain = arg.find_first_of(" \t'\"$") == std::string::npos && !arg.empty();
+    g_invocation += (i ? " " : "") + (plain ? arg : "'" + arg + "'");
+  }
   CLI::App app{
       "fogcal - recalibrate the 12 static error coefficients of a FOG triad from multi-position "
       "static data (MCS-NAFSA, swarms, least squares), and judge them by navigating."};
@@ -56,7 +68,7 @@ int main(int argc, char** argv) {
   app.parse_complete_callback([&max_input_gib] {
     fogcal::set_max_input_bytes(static_cast<std::uintmax_t>(max_input_gib * (1u << 30)));
   });
-  app.set_version_flag("--version", "fogcal 0.1.0");
+  app.set_version_flag("--version", fogcal::report::version_line());
   CLI::App* simulate =
       app.add_subcommand("simulate", "Simulate static multi-position data or a trajectory");
   simulate->require_subcommand(1);
@@ -68,6 +80,7 @@ int main(int argc, char** argv) {
   fogcal::cli::register_calibrate(app);
   fogcal::cli::register_mcs(app);
   fogcal::cli::register_navigate(app);
+  fogcal::cli::register_judge(app);
   fogcal::cli::register_reproduce(app);
   fogcal::cli::register_allan(app);
   fogcal::cli::register_plan(app);

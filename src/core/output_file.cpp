@@ -134,6 +134,21 @@ void OutputTransaction::stage(const fs::path& tmp, const fs::path& final) {
   staged_.push_back({tmp, final});
 }
 
+fs::path OutputTransaction::staged(const fs::path& final) const {
+  for (const Staged& s : staged_) {
+    if (!s.tmp.empty() && same_file(s.final, final)) return s.tmp;
+  }
+  return {};
+}
+
+fs::path written_output(const fs::path& final) {
+  if (const OutputTransaction* tx = OutputTransaction::active()) {
+    fs::path p = tx->staged(final);
+    if (!p.empty()) return p;
+  }
+  return final;
+}
+
 void OutputTransaction::commit() {
   for (const Staged& s : staged_) {
     if (is_input_file(s.final)) {

@@ -1,32 +1,67 @@
 #include "fogcal/report/figure.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <memory>
 
 #include <fmt/format.h>
 
 #include "fogcal/core/error.hpp"
 #include "fogcal/core/output_file.hpp"
+#include "fogcal/core/quantile.hpp"
 
 namespace fogcal::report {
 
 namespace fs = std::filesystem;
 
+BoxSummary box_summary(std::vector<double> v) {
+  BoxSummary b;
+  if (v.empty()) return b;
+  std::sort(v.begin(), v.end());
+  b.q1 = sorted_quantile(v, 0.25);
+  b.median = sorted_quantile(v, 0.5);
+  b.q3 = sorted_quantile(v, 0.75);
+  const double reach = 1.5 * (b.q3 - b.q1);
+  b.whisker_low = b.q1;
+  b.whisker_high = b.q3;
+  for (double x : v) {
+    if (x >= b.q1 - reach) b.whisker_low = std::min(b.whisker_low, x);
+    if (x <= b.q3 + reach) b.whisker_high = std::max(b.whisker_high, x);
+    if (x < b.q1 - reach || x > b.q3 + reach) b.outliers.push_back(x);
+  }
+  return b;
+}
+
 bool gnuplot_available() {
   return std::system("gnuplot --version > /dev/null 2>&1") == 0;
 }
 
-namespace {
-
-std::string quote(const std::string& s) {
-  std::string out = "\"";
+std::string gnuplot_literal(std::string_view s) {
+  std::string out;
   for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
+    if (c == '_' || c == '^' || c == '{' || c == '}' || c == '@' || c == '&' || c == '~' ||
+        c == '\\') {
+      out += '\\';
+    }
     out += c;
   }
-  return out + "\"";
+  return out;
 }
+
+std::string gnuplot_string(std::string_view s) {
+  // Single quotes: gnuplot substitutes `command` and expands escapes only inside double
+  // quotes; in single quotes the one special character is the quote itself, written twice.
+  std::string out = "'";
+  for (char c : s) {
+    if (c == '\'') out += '\'';
+    out += c == '\n' || c == '\r' ? ' ' : c;  // a line break would end the command
+  }
+  return out + "'";
+}
+
+namespace {
 
 std::string shell_quote(const std::string& s) {
   std::string out = "'";
@@ -54,7 +89,12 @@ struct PanelColumns {
 };
 
 void check_series(const Figure& fig, const Series& s) {
-  if (s.is_band()) {
+  if (s.is_box()) {
+    if (s.boxes.size() != s.x.size()) {
+      throw InputError(fmt::format("figure '{}': box plot '{}' has {} x and {} boxes", fig.title,
+                                   s.name, s.x.size(), s.boxes.size()));
+    }
+  } else if (s.is_band()) {
     if (s.y_low.size() != s.x.size() || s.y_high.size() != s.x.size()) {
       throw InputError(fmt::format("figure '{}': band '{}' has {} x, {} y_low and {} y_high values",
                                    fig.title, s.name, s.x.size(), s.y_low.size(), s.y_high.size()));
@@ -72,6 +112,7 @@ std::string csv_text(const std::vector<const Figure*>& panels, bool prefix,
     const std::vector<double>* values;
   };
   std::vector<Column> cols;
+  std::vector<std::unique_ptr<std::vector<double>>> box_columns;  // owned box statistics
   std::string header;
   for (std::size_t p = 0; p < panels.size(); ++p) {
     const Figure& fig = *panels[p];
@@ -85,7 +126,22 @@ std::string csv_text(const std::vector<const Figure*>& panels, bool prefix,
         cols.push_back({&v});
       };
       add(s.x, "x");
-      if (s.is_band()) {
+      if (s.is_box()) {
+        // whisker_low, q1, median, q3, whisker_high (the candlesticks' order).
+        using Member = double BoxSummary::*;
+        const std::pair<Member, const char*> stats[] = {
+            {&BoxSummary::whisker_low, "whisker_low"},
+            {&BoxSummary::q1, "q1"},
+            {&BoxSummary::median, "median"},
+            {&BoxSummary::q3, "q3"},
+            {&BoxSummary::whisker_high, "whisker_high"}};
+        for (const auto& [member, label] : stats) {
+          auto v = std::make_unique<std::vector<double>>();
+          for (const BoxSummary& b : s.boxes) v->push_back(b.*member);
+          add(*v, label);
+          box_columns.push_back(std::move(v));
+        }
+      } else if (s.is_band()) {
         add(s.y_low, "y_low");
         add(s.y_high, "y_high");
       } else {
@@ -116,8 +172,8 @@ std::string range(double lo, double hi) {
 std::string panel_script(const Figure& fig, const PanelColumns& pc, const std::string& csv_name) {
   std::string script;
   script += fmt::format("set key {}\nset grid\n", fig.key);
-  script += fmt::format("set title {}\nset xlabel {}\nset ylabel {}\n", quote(fig.title),
-                        quote(fig.xlabel), quote(fig.ylabel));
+  script += fmt::format("set title {}\nset xlabel {}\nset ylabel {}\n", gnuplot_string(fig.title),
+                        gnuplot_string(fig.xlabel), gnuplot_string(fig.ylabel));
   if (fig.log_x) script += "set logscale x\nset format x '10^{%L}'\n";
   if (fig.log_y) script += "set logscale y\nset format y '10^{%L}'\n";
   if (fig.equal_axes) script += "set size ratio -1\n";
@@ -131,18 +187,45 @@ std::string panel_script(const Figure& fig, const PanelColumns& pc, const std::s
     const Label& l = fig.labels[i];
     if (!std::isfinite(l.x) || !std::isfinite(l.y)) continue;
     script += fmt::format(
-        "set label {} {} at {}{:.10g},{}{:.10g} {}{} offset {:.3g},{:.3g} front\n", i + 1,
-        quote(l.text), l.graph ? "graph " : "", l.x, l.graph ? "graph " : "", l.y, l.align,
-        l.color.empty() ? "" : fmt::format(" tc rgb '{}'", l.color), l.dx_char, l.dy_char);
+        "set label {} {} at {}{:.10g},{}{:.10g} {}{}{} offset {:.3g},{:.3g} front\n", i + 1,
+        gnuplot_string(l.text), l.graph ? "graph " : "", l.x, l.graph ? "graph " : "", l.y, l.align,
+        l.color.empty() ? "" : fmt::format(" tc rgb '{}'", l.color),
+        l.font_size > 0.0 ? fmt::format(" font ',{:.3g}'", l.font_size) : "", l.dx_char, l.dy_char);
   }
-  for (const auto& c : fig.extra_commands) script += c + "\n";
+  for (const LineSegment& l : fig.lines) {
+    script += fmt::format(
+        "set arrow from {:.10g},{:.10g} to {:.10g},{:.10g} nohead lw {:.3g} dt {} lc rgb '{}' "
+        "back\n",
+        l.x1, l.y1, l.x2, l.y2, l.width, l.dash > 0 ? l.dash : 1,
+        l.color.empty() ? "#999999" : l.color);
+  }
+  if (!fig.xtics.empty()) {
+    std::string tics;
+    for (const Tic& t : fig.xtics) {
+      tics += fmt::format("{}{} {:.10g}", tics.empty() ? "" : ", ", gnuplot_string(t.label), t.at);
+    }
+    script += fmt::format("set xtics ({})\nset grid noxtics ytics\n", tics);
+  }
   script += "plot ";
   for (std::size_t s = 0; s < fig.series.size(); ++s) {
     const Series& ser = fig.series[s];
     const int c = pc.first[s];
     const std::string colour = ser.color.empty() ? "" : fmt::format(" lc rgb '{}'", ser.color);
-    const std::string title = ser.in_key ? "title " + quote(ser.name) : std::string("notitle");
+    const std::string title =
+        ser.in_key ? "title " + gnuplot_string(ser.name) : std::string("notitle");
     std::string with;
+    if (ser.is_box()) {
+      // Box and whiskers, then the median as a thick flat candlestick.
+      with = fmt::format(
+          "{0}:{2}:{1}:{5}:{4}:({6:.10g}) skip 1 with candlesticks whiskerbars 0.6 lw {7:.3g}{8} "
+          "fs solid 0.2 border{8} {9}, \\\n     {10} using {0}:{3}:{3}:{3}:{3}:({6:.10g}) skip 1 "
+          "with candlesticks lw {11:.3g}{8} fs empty border{8} notitle",
+          c, c + 1, c + 2, c + 3, c + 4, c + 5, ser.box_width, ser.line_width, colour, title,
+          gnuplot_string(csv_name), 2.0 * ser.line_width);
+      script +=
+          fmt::format("{}{} using {}", s ? ", \\\n     " : "", gnuplot_string(csv_name), with);
+      continue;
+    }
     if (ser.is_band()) {
       with = fmt::format("{}:{}:{} skip 1 with filledcurves fs transparent solid {:.3g} noborder{}",
                          c, c + 1, c + 2, ser.fill_opacity, colour);
@@ -153,7 +236,8 @@ std::string panel_script(const Figure& fig, const PanelColumns& pc, const std::s
       if (ser.point_size > 0.0) with += fmt::format(" ps {:.3g}", ser.point_size);
       with += colour;
     }
-    script += fmt::format("{}{} using {} {}", s ? ", \\\n     " : "", quote(csv_name), with, title);
+    script += fmt::format("{}{} using {} {}", s ? ", \\\n     " : "", gnuplot_string(csv_name),
+                          with, title);
   }
   script += "\n";
   return script;
@@ -179,13 +263,13 @@ void write_panels(const std::vector<const Figure*>& panels, const std::string& p
     script += fmt::format("set terminal {} size {},{} enhanced font 'Sans,10'{}\n",
                           svg ? "svg" : "pngcairo", width_px, height_px,
                           svg ? " background rgb 'white'" : "");
-    script += fmt::format("set output {}\n", quote(image_name));
+    script += fmt::format("set output {}\n", gnuplot_string(image_name));
     script += "set datafile separator ','\n";
     if (multiplot) {
       const int c = std::max(1, columns);
       const int r = (static_cast<int>(panels.size()) + c - 1) / c;
       script += fmt::format("set multiplot layout {},{}{}\n", r, c,
-                            page_title.empty() ? "" : " title " + quote(page_title));
+                            page_title.empty() ? "" : " title " + gnuplot_string(page_title));
     }
     for (std::size_t p = 0; p < panels.size(); ++p) {
       if (p > 0) {
@@ -234,15 +318,17 @@ void write_panels(const std::vector<const Figure*>& panels, const std::string& p
 }  // namespace
 
 FigureFiles figure_files(const fs::path& path) {
-  fs::path stem = path;
   FigureFiles f;
-  if (is_image_extension(path)) {
-    stem.replace_extension();
-    f.image = path;
-  } else {
-    f.image = path;
-    f.image += ".png";
+  if (path.empty()) return f;
+  if (!is_image_extension(path)) {
+    throw InputError(
+        fmt::format("figure '{}': the name must end in .png or .svg (the format "
+                    "follows the extension)",
+                    path.string()));
   }
+  fs::path stem = path;
+  stem.replace_extension();
+  f.image = path;
   f.csv = stem;
   f.csv += ".csv";
   f.script = stem;

@@ -30,7 +30,7 @@ std::string name_of(int i) {
                          : kAccelCoefficientNames[static_cast<std::size_t>(i - kNumCoefficients)]);
 }
 std::string cell(double v) {
-  return std::isfinite(v) ? fmt::format(" {:.3g} |", v) : std::string(" — |");
+  return std::isfinite(v) ? fmt::format("{:.3g}", v) : std::string("—");
 }
 
 }  // namespace
@@ -55,19 +55,16 @@ FullImuSection full_imu_section(std::uint64_t seed, bool quick) {
   const calib::ImuCalibrationReport full = calib::calibrate_imu(data.means, o);
 
   FullImuSection s;
-  std::string& md = s.markdown;
-  md +=
-      "## Full-IMU calibration: the Earth-rate norm alone against norm, vertical and rotations\n\n";
-  md += fmt::format(
+  s.heading =
+      "Full-IMU calibration: the Earth-rate norm alone against norm, vertical and rotations";
+  s.intro = fmt::format(
       "One simulated hand-rotated experiment (seed {}): the 24 cube attitudes visited by 90 deg "
       "turns about body axes, {:.0f} s dwells at {:.1f} deg N, the paper's gyro and a "
       "navigation-grade accelerometer; both calibrations start from ideal triads and run on the "
       "same data (`fogcal calibrate --sources norm` and the default sources). Errors are "
-      "estimate - truth; std from (J^T C^-1 J)^-1; — : held (not determined by the norm).\n\n",
+      "estimate − truth; std from (JᵀC⁻¹J)⁻¹; — : held (not determined by the norm).",
       seed, sim.schedule.dwell_s, sim.schedule.site.lat_deg());
-  md +=
-      "| coef | unit | norm error | norm std | full error | full std "
-      "|\n|---|---|---|---|---|---|\n";
+  s.table.header = {"coef", "unit", "norm error", "norm std", "full error", "full std"};
   nlohmann::ordered_json rows = nlohmann::ordered_json::array();
   for (int i = 0; i < calib::kNumImuParameters; ++i) {
     const double t = value_of(truth, i);
@@ -76,9 +73,9 @@ FullImuSection full_imu_section(std::uint64_t seed, bool quick) {
     const bool held_norm = !std::isfinite(sn);
     // Scale factors in ppm of the truth, the others in their unit column.
     auto shown = [&](double v) { return calib::display_value(i, v, t); };
-    md += fmt::format("| {} | {} |{}{}{}{}\n", name_of(i), calib::display_unit(i),
-                      cell(held_norm ? std::nan("") : shown(en)), cell(shown(sn)), cell(shown(ef)),
-                      cell(shown(sf)));
+    s.table.rows.push_back({name_of(i), std::string(calib::display_unit(i)),
+                            cell(held_norm ? std::nan("") : shown(en)), cell(shown(sn)),
+                            cell(shown(ef)), cell(shown(sf))});
     rows.push_back({{"coefficient", name_of(i)},
                     {"unit", std::string(calib::display_unit(i))},
                     {"truth", t},
@@ -96,10 +93,10 @@ FullImuSection full_imu_section(std::uint64_t seed, bool quick) {
     }
     return w;
   };
-  md += fmt::format(
-      "\nThe norm alone: gyro scale factors to {:.3g} ppm (worst std), the individual gyro "
+  s.reading = fmt::format(
+      "The norm alone: gyro scale factors to {:.3g} ppm (worst std), the individual gyro "
       "misalignments not at all (only their sums); with the vertical and the rotations: {:.3g} "
-      "ppm and {:.3g} arcsec. {} and {} iterations, {:.2f} s for both.\n\n",
+      "ppm and {:.3g} arcsec. {} and {} iterations, {:.2f} s for both.",
       worst(norm.std, Kgx, Kgz), worst(full.std, Kgx, Kgz), worst(full.std, Egxy, Egzy),
       norm.solution.iterations, full.solution.iterations,
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
@@ -113,6 +110,13 @@ FullImuSection full_imu_section(std::uint64_t seed, bool quick) {
             {"full_reduced_chi2", full.solution.reduced_chi2},
             {"wall_s", s.wall_s}};
   return s;
+}
+
+void FullImuSection::add_to(Document& doc) const {
+  doc.heading(2, heading);
+  doc.paragraph(intro);
+  doc.table(table);
+  doc.paragraph(reading);
 }
 
 }  // namespace fogcal::report

@@ -46,6 +46,8 @@ class OutputTransaction {
   void reserve(const std::filesystem::path& final);
   /// ... and hands over a finished temporary file.
   void stage(const std::filesystem::path& tmp, const std::filesystem::path& final);
+  /// The staged temporary file of `final`, or an empty path.
+  std::filesystem::path staged(const std::filesystem::path& final) const;
 
  private:
   struct Staged {
@@ -55,6 +57,10 @@ class OutputTransaction {
   std::vector<Staged> staged_;
   bool committed_ = false;
 };
+
+/// Where an output this job has written can be read now: its staged temporary file while the
+/// open transaction has not committed it, else `final` itself.
+std::filesystem::path written_output(const std::filesystem::path& final);
 
 /// A fresh temporary file beside `final` (created empty with O_EXCL and the usual permissions),
 /// named `.<name>.fogcal-XXXXXX<ext>` (the extension kept for tools that look at it).

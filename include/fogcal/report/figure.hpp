@@ -2,16 +2,23 @@
 /// Figures through gnuplot, each written beside the CSV behind it. A `Figure` holds named
 /// series (x, y columns; a band holds x, y_low, y_high), text labels and axis settings; a
 /// `FigurePage` stacks several figures as panels of one image (gnuplot multiplot).
-/// `write_figure` writes `<stem>.csv`, `<stem>.gp` and runs gnuplot to make the image:
-/// `<stem>.png`, or the path itself when it ends in `.png` or `.svg` (the terminal follows the
-/// extension: pngcairo or svg). Throws InputError when gnuplot is missing or fails.
+/// `write_figure` writes `<stem>.csv`, `<stem>.gp` and runs gnuplot to make the image: the
+/// path itself, which must end in `.png` or `.svg` (the terminal follows the extension:
+/// pngcairo or svg; any other name is refused with InputError, never renamed). Throws
+/// InputError when gnuplot is missing or fails. Every text (titles, labels, legend entries,
+/// file names) goes into the script as a single-quoted gnuplot string (gnuplot_string), so a
+/// backquote or a double quote in a title or file name is text, never a shell command.
 ///
 /// Series kinds:
 ///   lines / points / linespoints   y(x); `color`, `dash`, `line_width`, `point_type`,
 ///                                  `point_size` as gnuplot lc/dt/lw/pt/ps
 ///   band                           y_low..y_high filled (gnuplot filledcurves, transparent
 ///                                  fill of `fill_opacity`); y is not used
+///   box plot                       one box per x (`boxes`, Tukey: box q1..q3 with the median,
+///                                  whiskers to the furthest value within 1.5 IQR), gnuplot
+///                                  candlesticks of width `box_width` (x units); y is not used
 /// Non-finite values are written as empty CSV fields (gnuplot skips them).
+/// Categorical x axes: `xtics` replaces the numbered tics by labels at given positions.
 #pragma once
 
 #include <array>
@@ -28,6 +35,15 @@ namespace fogcal::report {
 inline constexpr std::array<std::string_view, 8> kOkabeIto = {
     "#000000", "#E69F00", "#56B4E9", "#009E73", "#F0E442", "#0072B2", "#D55E00", "#CC79A7"};
 
+/// Tukey box-plot statistics of one group of values.
+struct BoxSummary {
+  double q1 = 0.0, median = 0.0, q3 = 0.0;
+  double whisker_low = 0.0, whisker_high = 0.0;  ///< furthest values within 1.5 IQR of the box
+  std::vector<double> outliers;                  ///< values beyond the whiskers
+};
+/// The summary of `values` (quartiles of core/quantile.hpp); all zero for no values.
+BoxSummary box_summary(std::vector<double> values);
+
 struct Series {
   std::string name;
   std::vector<double> x;
@@ -42,8 +58,26 @@ struct Series {
   double point_size = 0.0;     ///< 0: gnuplot's default
   double fill_opacity = 0.25;  ///< band fill, 0..1
   bool in_key = true;          ///< false: drawn without a legend entry
+  /// A box plot when given (each at the x of the same index; y, y_low, y_high unused).
+  std::vector<BoxSummary> boxes;
+  double box_width = 0.5;  ///< x units
 
   bool is_band() const { return !y_low.empty() || !y_high.empty(); }
+  bool is_box() const { return !boxes.empty(); }
+};
+
+/// A straight line from (x1, y1) to (x2, y2) in the axes' coordinates (box edges, bounds).
+struct LineSegment {
+  double x1 = 0.0, y1 = 0.0, x2 = 0.0, y2 = 0.0;
+  std::string color;  ///< "#RRGGBB"; empty: grey
+  int dash = 0;       ///< gnuplot dashtype; 0 = solid
+  double width = 1.0;
+};
+
+/// A labelled tic on a categorical axis.
+struct Tic {
+  double at = 0.0;
+  std::string label;
 };
 
 /// Text placed at (x, y): in the axes' coordinates, or with `graph` in fractions of the plot
@@ -57,6 +91,7 @@ struct Label {
   double dx_char = 0.0;        ///< offset in character widths / heights
   double dy_char = 0.0;
   bool graph = false;
+  double font_size = 0.0;  ///< points; 0: the figure's font
 };
 
 struct Figure {
@@ -76,7 +111,8 @@ struct Figure {
   int height_px = 600;
   std::vector<Series> series;
   std::vector<Label> labels;
-  std::vector<std::string> extra_commands;  ///< raw gnuplot lines (e.g. arrows), optional
+  std::vector<LineSegment> lines;
+  std::vector<Tic> xtics;  ///< non-empty: only these labelled tics on x
 };
 
 /// Several figures on one image, `columns` per row (gnuplot multiplot). The image size is
@@ -89,7 +125,16 @@ struct FigurePage {
   int height_px = 0;
 };
 
-/// The three files of a figure written for `path` (see the file comment).
+/// `s` shown as it is in gnuplot's enhanced text: _ ^ { } @ & ~ and \ escaped (names that come
+/// from users, such as file stems, so that "stale_preset" is not set as "stale" + subscript).
+/// Figure texts are enhanced text otherwise (σ_{min} is a subscript).
+std::string gnuplot_literal(std::string_view s);
+
+/// `s` as a single-quoted gnuplot string literal ('' for a quote; line breaks as spaces).
+std::string gnuplot_string(std::string_view s);
+
+/// The three files of a figure written for `path` (see the file comment); all empty for an
+/// empty path, InputError for a path not ending in .png or .svg.
 struct FigureFiles {
   std::filesystem::path csv, script, image;
 };
