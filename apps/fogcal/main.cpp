@@ -36,7 +36,14 @@ bool unknown_command(const CLI::App& app, int argc, char** argv) {
 
 /// Every --seed is a non-negative integer: CLI11 would wrap "-1" into 2^64 - 1.
 void check_seeds(CLI::App& app) {
-  if (CLI::Option* seed = app.get_option_no_throw("--seed")) seed->check(CLI::NonNegativeNumber);
+  static const CLI::Validator kSeed(
+      [](std::string& text) {
+        const bool digits =
+            !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
+        return digits ? std::string() : "'" + text + "' is not a seed (an integer 0 .. 2^64-1)";
+      },
+      "UINT");
+  if (CLI::Option* seed = app.get_option_no_throw("--seed")) seed->check(kSeed);
   for (CLI::App* sub : app.get_subcommands({})) check_seeds(*sub);
 }
 

@@ -10,18 +10,32 @@
 
 namespace fogcal {
 
+namespace {
+
+// nlohmann's "[json.exception.type_error.302] type must be ..." without the bracketed tag.
+std::string_view plain(std::string_view what) {
+  if (what.rfind("[json.exception.", 0) == 0) {
+    const std::size_t close = what.find("] ");
+    if (close != std::string_view::npos) what.remove_prefix(close + 2);
+  }
+  return what;
+}
+
+}  // namespace
+
 nlohmann::json read_json_file(const std::filesystem::path& path) {
   const std::string text = read_text_file(path);
   try {
     return nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {
     throw_input_error(path.string(), 0,
-                      fmt::format("not valid JSON ({})", printable(e.what(), 200)));
+                      fmt::format("not valid JSON ({})", printable(plain(e.what()), 200)));
   }
 }
 
 void throw_json_error(std::string_view source, std::string_view what) {
-  throw_input_error(source, 0, fmt::format("unexpected JSON content ({})", printable(what, 200)));
+  throw_input_error(source, 0,
+                    fmt::format("unexpected JSON content ({})", printable(plain(what), 200)));
 }
 
 double json_number(const nlohmann::json& v, std::string_view source, std::string_view key) {

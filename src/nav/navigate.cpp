@@ -319,6 +319,13 @@ std::vector<NavigateResult> navigate_stream(ImuReader& reader,
   for (auto& r : runs) {
     out.push_back(r.finish());
     out.back().wall_s = wall;
+    if (out.back().samples == 0) {
+      // "final error 0.00 m" after navigating nothing would be a silent wrong answer.
+      throw_input_error(h.source, 0,
+                        fmt::format("no samples are left to navigate after the {} s alignment "
+                                    "(shorten --align or give a longer log)",
+                                    opt.alignment.align_s));
+    }
   }
   return out;
 }

@@ -303,6 +303,9 @@ void write_panels(const std::vector<const Figure*>& panels, const std::string& p
     std::ifstream in(err.path());
     std::getline(in, err_text, '\0');
   }
+  while (!err_text.empty() && (err_text.back() == '\n' || err_text.back() == '\r')) {
+    err_text.pop_back();
+  }
   std::error_code ec;
   if (rc != 0 || !fs::exists(image.temp(), ec) || fs::file_size(image.temp(), ec) == 0) {
     throw InputError(fmt::format("{}: gnuplot failed (is gnuplot installed? `make deps`): {}",

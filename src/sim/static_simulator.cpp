@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "fogcal/core/error.hpp"
+#include "fogcal/core/memory_budget.hpp"
 #include "fogcal/geo/earth.hpp"
 #include "fogcal/io/static_segments.hpp"
 #include "fogcal/model/fog_model.hpp"
@@ -20,17 +21,19 @@ void StaticSimOptions::validate() const {
   truth.validate("truth");
   require_in_range("site.lat_deg", site.lat_deg(), -89.9, 89.9);
   require_in_range("dwell_s", dwell_s, 1e-3, 1e7);
-  require_in_range("rate_hz", rate_hz, 1e-3, 1e5);
+  require_in_range("rate_hz", rate_hz, 1e-3, 1e4);
   require_in_range("transition_s", transition_s, 0.0, 1e4);
   noise.validate();
   if (samples && dwell_s * rate_hz < 1.0) {
     throw_option_error("dwell_s",
                        "a position must hold at least one sample (dwell_s * rate_hz >= 1)");
   }
-  if (samples && static_cast<double>(attitudes.empty() ? 24 : attitudes.size()) *
-                         (dwell_s + transition_s) * rate_hz >
-                     5e8) {
-    throw_option_error("samples", "more than 5e8 samples requested; lower dwell_s or rate_hz");
+  if (samples) {
+    // Held as times and three rates per sample while the file is written.
+    const double n = static_cast<double>(attitudes.empty() ? 24 : attitudes.size()) *
+                     (dwell_s + transition_s) * rate_hz;
+    require_fits_in_memory("dwell_s/rate_hz", n, 4 * sizeof(double),
+                           "lower the dwell or the sample rate");
   }
 }
 

@@ -7,6 +7,7 @@
 
 #include "fogcal/core/error.hpp"
 #include "fogcal/core/json_file.hpp"
+#include "fogcal/core/memory_budget.hpp"
 #include "fogcal/core/output_file.hpp"
 #include "fogcal/geo/earth.hpp"
 #include "fogcal/geo/units.hpp"
@@ -68,6 +69,10 @@ std::size_t TrajectorySpec::samples() const {
   return n;
 }
 
+namespace {
+constexpr double kMaxSegmentS = 1e7;  // 116 days
+}  // namespace
+
 void TrajectorySpec::validate() const {
   require_in_range("trajectory.lat_deg", origin.lat_deg(), -89.0, 89.0);
   require_in_range("trajectory.lon_deg", origin.lon_deg(), -360.0, 360.0);
@@ -83,6 +88,7 @@ void TrajectorySpec::validate() const {
     const Segment& s = segments[i];
     const std::string f = fmt::format("trajectory.segments[{}]", i);
     require_positive(f + ".duration_s", s.duration_s);
+    require_in_range(f + ".duration_s", s.duration_s, 0.0, kMaxSegmentS);
     const double n = s.duration_s * rate_hz;
     if (std::abs(n - std::round(n)) > 1e-6) {
       throw_option_error(
@@ -119,6 +125,9 @@ void TrajectorySpec::validate() const {
     }
     if (std::abs(speed) < 1e-9) speed = 0.0;
   }
+  // The simulated log is held whole: seven doubles per sample.
+  require_fits_in_memory("trajectory", duration_s() * rate_hz, 7 * sizeof(double),
+                         "shorten the segments or lower rate_hz");
 }
 
 std::vector<std::string> trajectory_preset_names() {
