@@ -1,9 +1,34 @@
 #include "cli_options.hpp"
 
 #include "fogcal/core/error.hpp"
+#include "fogcal/core/output_file.hpp"
 #include "fogcal/noise/noise_model_file.hpp"
+#include "fogcal/report/figure.hpp"
 
 namespace fogcal::cli {
+
+void declare_outputs(const std::vector<std::string>& files, const std::vector<std::string>& figures,
+                     bool force) {
+  std::vector<std::filesystem::path> paths;
+  for (const std::string& f : files) {
+    if (!f.empty()) paths.emplace_back(f);
+  }
+  bool plots = false;
+  for (const std::string& f : figures) {
+    if (f.empty()) continue;
+    const report::FigureFiles ff = report::figure_files(f);
+    paths.insert(paths.end(), {ff.image, ff.csv, ff.script});
+    plots = true;
+  }
+  if (plots && !report::gnuplot_available()) {
+    throw InputError("a plot needs gnuplot on PATH (`make deps` installs gnuplot-nox)");
+  }
+  if (OutputTransaction* tx = OutputTransaction::active()) {
+    tx->declare(paths, force, "outputs of this command");
+  } else {
+    for (const auto& p : paths) check_output_path(p, force);
+  }
+}
 
 int& exit_code() {
   static int code = 0;

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -16,6 +17,12 @@ namespace fogcal::cli {
 
 /// The process exit code a command sets (0 unless it says otherwise; errors are main's).
 int& exit_code();
+
+/// Before any work, every output a command will write: plain files and figures (each figure
+/// also writes its .csv and .gp). Each is checked (exists without --force, is an input, folder
+/// missing), two naming one file are refused, a figure needs gnuplot. Empty names are skipped.
+void declare_outputs(const std::vector<std::string>& files, const std::vector<std::string>& figures,
+                     bool force);
 
 /// An option bound to an enum, parsed and listed through the library's name table.
 template <typename E, std::size_t N>

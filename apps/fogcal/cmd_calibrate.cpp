@@ -31,13 +31,7 @@ struct CalibrateArgs {
 };
 
 void run(CalibrateArgs& a, const CLI::App& sub) {
-  std::vector<std::filesystem::path> outputs;
-  for (const std::string& p : {a.json, a.out, a.table}) {
-    if (!p.empty()) outputs.emplace_back(p);
-  }
-  if (OutputTransaction* tx = OutputTransaction::active()) {
-    tx->declare(outputs, a.force, "--json/--out/--table");
-  }
+  declare_outputs({a.json, a.out, a.table}, {}, a.force);
   a.o.sources = calib::SourceSet::parse(a.sources, "--sources");
   if (!std::isnan(a.lat_deg)) a.o.site = Geodetic::from_degrees(a.lat_deg, 0.0, a.height_m);
   if (!a.preset.empty()) a.o.preset = read_imu_coefficients(a.preset);

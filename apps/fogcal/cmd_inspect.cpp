@@ -27,7 +27,7 @@ struct InspectArgs {
 };
 
 void run(const InspectArgs& a) {
-  if (!a.json.empty()) check_output_path(a.json, a.force);
+  declare_outputs({a.json}, {}, a.force);
   const StaticData data = load_static_data(a.file, a.data);
   const StaticPositions& p = data.positions;
   const bool have_c = !a.coefficients.empty();

@@ -29,11 +29,7 @@ struct JudgeArgs {
 };
 
 void run(JudgeArgs& a, const CLI::App& sub) {
-  if (!a.json.empty()) check_output_path(a.json, a.force);
-  const report::FigureFiles plot = report::figure_files(a.plot);
-  if (!a.plot.empty()) {
-    for (const auto& p : {plot.image, plot.csv, plot.script}) check_output_path(p, a.force);
-  }
+  declare_outputs({a.json}, {a.plot}, a.force);
   a.o.trajectory = judge::judge_trajectory(a.trajectory, a.static_hours, a.rate_hz);
   a.o.truth = read_coefficients(a.truth);
   a.o.simulation.gyro_noise = a.noise.options(sub);
@@ -50,8 +46,8 @@ void run(JudgeArgs& a, const CLI::App& sub) {
     report::write_figure(
         report::judge_figure(r, fmt::format("fogcal judge: {}, {} realisations",
                                             report::gnuplot_literal(r.trajectory), r.runs)),
-        plot.image, a.force);
-    fmt::print("wrote {}\n", plot.image.string());
+        a.plot, a.force);
+    fmt::print("wrote {}\n", report::figure_files(a.plot).image.string());
   }
 }
 

@@ -31,13 +31,11 @@ struct NavigateArgs {
 
 void run(NavigateArgs& a) {
   const report::NavigatePlotPaths plot = report::navigate_plot_paths(a.plot);
-  std::vector<std::filesystem::path> outputs = {a.out, a.json};
+  std::vector<std::string> outputs = {a.out, a.json};
   if (!a.plot.empty()) {
-    for (const auto& p : plot.all(!a.reference.empty())) outputs.push_back(p);
+    for (const auto& p : plot.all(!a.reference.empty())) outputs.push_back(p.string());
   }
-  for (const auto& p : outputs) {
-    if (!p.empty()) check_output_path(p, a.force);
-  }
+  declare_outputs(outputs, {}, a.force);
   if (!a.out.empty() && a.coefficients.size() > 1) {
     throw_option_error("--out", "writes one trajectory: give one coefficient set");
   }

@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "cli_options.hpp"
 #include "commands.hpp"
 #include "fogcal/core/output_file.hpp"
 #include "fogcal/optim/benchmark_study.hpp"
@@ -101,7 +102,7 @@ void print_table(const optim::BenchmarkStudyResult& r) {
 }
 
 void run(const OptimiseArgs& a) {
-  if (!a.json.empty()) check_output_path(a.json, a.force);  // fail before the runs, not after
+  declare_outputs({a.json}, {}, a.force);  // fail before the runs, not after
   const optim::BenchmarkStudyResult r = optim::run_benchmark_study(a.study);
   print_table(r);
   if (!a.json.empty()) {

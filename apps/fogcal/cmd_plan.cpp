@@ -35,17 +35,7 @@ struct PlanArgs {
 };
 
 void run(PlanArgs& a, const CLI::App& sub) {
-  report::FigureFiles plot;
-  for (const std::string& p : {a.json, a.csv}) {
-    if (!p.empty()) check_output_path(p, a.force);
-  }
-  if (!a.plot.empty()) {
-    plot = report::figure_files(a.plot);
-    for (const auto& p : {plot.image, plot.csv, plot.script}) check_output_path(p, a.force);
-    if (!report::gnuplot_available()) {
-      throw InputError("--plot needs gnuplot on PATH (`make deps` installs gnuplot-nox)");
-    }
-  }
+  declare_outputs({a.json, a.csv}, {a.plot}, a.force);
   if (!a.target.empty()) {
     if (a.target.size() != 3) {
       throw_option_error("--target", fmt::format("needs three values K_ppm,bias_dph,"
@@ -70,6 +60,7 @@ void run(PlanArgs& a, const CLI::App& sub) {
   if (!a.csv.empty()) write_text_file(a.csv, report::plan_csv(r), a.force);
   if (!a.plot.empty()) {
     report::write_figure(report::plan_figure(r), a.plot, a.force);
+    const report::FigureFiles plot = report::figure_files(a.plot);
     fmt::print("wrote {} (data {}, script {})\n", plot.image.string(), plot.csv.string(),
                plot.script.string());
   }

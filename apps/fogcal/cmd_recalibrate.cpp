@@ -28,9 +28,7 @@ struct RecalibrateArgs {
 };
 
 void run(RecalibrateArgs& a, const CLI::App& sub) {
-  for (const std::string& p : {a.json, a.table, a.out}) {
-    if (!p.empty()) check_output_path(p, a.force);
-  }
+  declare_outputs({a.json, a.table, a.out}, {}, a.force);
   if (!a.preset.empty()) a.o.preset = read_coefficients(a.preset);
   if (!a.prior.empty()) a.o.estimators.three_phase.prior = calib::read_prior(a.prior);
   a.o.estimators.lm.noise = a.noise.options(sub);

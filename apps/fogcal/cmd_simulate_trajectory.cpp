@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "cli_options.hpp"
 #include "cli_progress.hpp"
 #include "commands.hpp"
 #include "fogcal/core/output_file.hpp"
@@ -27,9 +28,7 @@ struct SimTrajArgs {
 
 void run(SimTrajArgs& a) {
   // Check every output before the (possibly long) simulation.
-  for (const std::string& p : {a.out, a.truth, a.gnss}) {
-    if (!p.empty()) check_output_path(p, a.force);
-  }
+  declare_outputs({a.out, a.truth, a.gnss}, {}, a.force);
   TrajectorySpec spec =
       a.segments.empty() ? trajectory_preset(a.preset) : read_trajectory(a.segments);
   if (a.duration_h > 0.0) {
