@@ -18,20 +18,53 @@ void PositionErrorSeries::add(double t, const Geodetic& ref, const Geodetic& p) 
   const double n = wgs84::kA * dlat;
   const double east = wgs84::kA * dlon * std::cos(p.lat_rad);
   const double h = std::hypot(n, east);
-  e_.t_s.push_back(t);
-  e_.north_m.push_back(n);
-  e_.east_m.push_back(east);
-  e_.horizontal_m.push_back(h);
   e_.max_m = std::max(e_.max_m, h);
   ss_ += h * h;
+  last_kept_ = count_ % stride_ == 0;
+  if (last_kept_) keep(t, n, east, h);
+  last_[0] = t;
+  last_[1] = n;
+  last_[2] = east;
+  last_[3] = h;
+  ++count_;
+}
+
+void PositionErrorSeries::keep(double t, double n, double e, double h) {
+  if (e_.t_s.size() == kMaxPoints) {
+    // Thin by two: keep the points whose index is a multiple of the doubled stride.
+    auto halve = [](std::vector<double>& v) {
+      std::size_t j = 0;
+      for (std::size_t i = 0; i < v.size(); i += 2) v[j++] = v[i];
+      v.resize(j);
+    };
+    halve(e_.t_s);
+    halve(e_.north_m);
+    halve(e_.east_m);
+    halve(e_.horizontal_m);
+    stride_ *= 2;
+    if (count_ % stride_ != 0) {
+      last_kept_ = false;
+      return;
+    }
+  }
+  e_.t_s.push_back(t);
+  e_.north_m.push_back(n);
+  e_.east_m.push_back(e);
+  e_.horizontal_m.push_back(h);
 }
 
 PositionErrors PositionErrorSeries::finish() {
-  if (!e_.horizontal_m.empty()) {
-    e_.rms_m = std::sqrt(ss_ / static_cast<double>(e_.horizontal_m.size()));
-    e_.final_m = e_.horizontal_m.back();
-    e_.final_north_m = e_.north_m.back();
-    e_.final_east_m = e_.east_m.back();
+  if (count_ > 0) {
+    if (!last_kept_) {
+      e_.t_s.push_back(last_[0]);
+      e_.north_m.push_back(last_[1]);
+      e_.east_m.push_back(last_[2]);
+      e_.horizontal_m.push_back(last_[3]);
+    }
+    e_.rms_m = std::sqrt(ss_ / static_cast<double>(count_));
+    e_.final_m = last_[3];
+    e_.final_north_m = last_[1];
+    e_.final_east_m = last_[2];
   }
   return std::move(e_);
 }

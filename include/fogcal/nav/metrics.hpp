@@ -27,18 +27,27 @@ struct PositionErrors {
 };
 
 /// Builds a PositionErrors series point by point (the navigation adds each output point as it
-/// is computed; position_errors below add a whole trajectory).
+/// is computed; position_errors below add a whole trajectory). Memory does not grow with the
+/// log: the final, maximum and RMS errors use every point, while the kept series is thinned by
+/// two whenever it reaches kMaxPoints (deterministic by count, so series of the same length
+/// stay index-aligned) and always ends with the last point.
 class PositionErrorSeries {
  public:
+  static constexpr std::size_t kMaxPoints = 16384;
   /// Appends the error of `p` against `reference` at time t.
   void add(double t, const Geodetic& reference, const Geodetic& p);
-  bool empty() const { return e_.t_s.empty(); }
+  bool empty() const { return count_ == 0; }
   /// The series with its final, maximum and RMS values.
   PositionErrors finish();
 
  private:
+  void keep(double t, double n, double e, double h);
   PositionErrors e_;
   double ss_ = 0.0;
+  std::size_t count_ = 0;   // points added
+  std::size_t stride_ = 1;  // every stride_-th point is kept
+  double last_[4] = {0, 0, 0, 0};
+  bool last_kept_ = true;
 };
 
 /// Paper eq. 15 in m between two positions.
