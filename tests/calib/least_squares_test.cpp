@@ -94,7 +94,9 @@ TEST(LeastSquares, GeneralisedWeightsNoWorseThanUnitWeightsUnderFlicker) {
   // up to 10 % less; its attaining the bound is the test below).
   StaticSimOptions sim;
   sim.dwell_s = 300.0;
-  const int runs = testing::sanitized() ? 60 : 200;
+  // 200 runs also under the sanitizers: with 60 the two spreads' sampling error (~9 %) exceeds
+  // the 5 % the test allows.
+  const int runs = 200;
   auto spread = [&](Weighting w) {
     LeastSquaresOptions lo;
     lo.weighting = w;

@@ -50,13 +50,19 @@ int count_valid_tables(const std::string& md) {
 // One quick reproduction for the whole file.
 class CliReproduce : public ::testing::Test {
  protected:
+  static bool sanitized() {
+    const char* s = std::getenv("FOGCAL_SANITIZED");
+    return s != nullptr && std::string(s) == "1";
+  }
   static void SetUpTestSuite() {
+    if (sanitized()) return;
     dir_ = cli_scratch("reproduce") / "report";
-    // Under the sanitizers (10-50x slower) the static run is 2 h instead of 24 h.
-    const char* sanitized = std::getenv("FOGCAL_SANITIZED");
-    const std::string hours =
-        sanitized != nullptr && std::string(sanitized) == "1" ? " --static-hours 2" : "";
-    run_ = run_cli("reproduce --quick --seed 7" + hours + " --out " + dir_.string());
+    run_ = run_cli("reproduce --quick --seed 7 --out " + dir_.string());
+  }
+  void SetUp() override {
+    // Two whole reproductions under the sanitizers (10-50x slower) exceed the test timeout; the
+    // pieces they run are covered there by their own tests, and this test runs in Release.
+    if (sanitized()) GTEST_SKIP() << "whole reproduction: Release only";
   }
   static std::filesystem::path dir_;
   static testing::CliRun run_;
