@@ -15,6 +15,12 @@ option(FOGCAL_WERROR "Treat warnings as errors" OFF)
 option(FOGCAL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FOGCAL_CCACHE "Use ccache as the compiler launcher when it is installed" ON)
 option(FOGCAL_PCH "Precompile the heavy third-party headers (Eigen, fmt, nlohmann, CLI11, gtest)" ON)
+# libFuzzer harnesses (fuzz/): Clang only; every fogcal target is instrumented for coverage and
+# built with AddressSanitizer + UndefinedBehaviorSanitizer (preset `fuzz`, `make fuzz`).
+option(FOGCAL_FUZZ "Build the libFuzzer harnesses of fuzz/ (Clang)" OFF)
+if(FOGCAL_FUZZ AND NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "FOGCAL_FUZZ needs Clang (libFuzzer): configure with the `fuzz` preset")
+endif()
 
 # Build type "Asan": the sanitizer build at -O1 -g1 (fast to compile, line-level stack traces).
 set(CMAKE_CXX_FLAGS_ASAN "-O1 -g1" CACHE STRING "Flags of the Asan build type")
@@ -57,6 +63,14 @@ if(FOGCAL_SANITIZE)
   # Under ASan Eigen stops assuming malloc is 16-byte aligned and over-allocates its own
   # buffers; libpagmo (a Debian binary, not sanitized) frees Eigen objects built the normal way.
   # glibc's malloc on x86-64 is 16-byte aligned, so keep Eigen's normal assumption.
+  target_compile_definitions(fogcal_warnings INTERFACE EIGEN_MALLOC_ALREADY_ALIGNED=1)
+endif()
+if(FOGCAL_FUZZ)
+  # Coverage instrumentation without libFuzzer's main (the harnesses link -fsanitize=fuzzer);
+  # UB stops the run so that libFuzzer reports it. Same Eigen note as FOGCAL_SANITIZE.
+  target_compile_options(fogcal_warnings INTERFACE -fsanitize=fuzzer-no-link,address,undefined
+                         -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_link_options(fogcal_warnings INTERFACE -fsanitize=address,undefined)
   target_compile_definitions(fogcal_warnings INTERFACE EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
@@ -133,6 +147,9 @@ add_library(fogcal::fogcal ALIAS fogcal)
 target_link_libraries(fogcal INTERFACE ${FOGCAL_MODULES})
 
 add_subdirectory(apps/fogcal)
+if(FOGCAL_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 if(FOGCAL_BUILD_TESTS)
   enable_testing()
@@ -146,7 +163,8 @@ if(FOGCAL_BUILD_TESTS)
          ${PROJECT_SOURCE_DIR}/src/*.cpp ${PROJECT_SOURCE_DIR}/apps/*.hpp
          ${PROJECT_SOURCE_DIR}/apps/*.cpp ${PROJECT_SOURCE_DIR}/tests/*.hpp
          ${PROJECT_SOURCE_DIR}/tests/*.cpp ${PROJECT_SOURCE_DIR}/bench/*.cpp
-         ${PROJECT_SOURCE_DIR}/examples/*.cpp)
+         ${PROJECT_SOURCE_DIR}/examples/*.cpp ${PROJECT_SOURCE_DIR}/fuzz/*.hpp
+         ${PROJECT_SOURCE_DIR}/fuzz/*.cpp)
     add_test(NAME clang_format COMMAND ${FOGCAL_CLANG_FORMAT} --dry-run -Werror
              ${FOGCAL_FORMATTED_SOURCES})
   endif()

@@ -6,9 +6,10 @@ DEMO_OUT ?= fogcal-report
 
 DEB_PACKAGES := cmake ninja-build ccache g++ make clang-format libeigen3-dev libceres-dev \
   libpagmo-dev libcli11-dev nlohmann-json3-dev libfmt-dev libtbb-dev libgtest-dev libgmock-dev \
-  libbenchmark-dev gnuplot-nox chromium
+  libbenchmark-dev gnuplot-nox chromium clang libclang-rt-14-dev
 
-.PHONY: deps build test test-release test-asan demo bench format format-check install clean example
+.PHONY: deps build test test-release test-asan demo bench format format-check install clean example \
+  fuzz fuzz-build fuzz-smoke
 
 deps:
 	@missing=""; for p in $(DEB_PACKAGES); do \
@@ -33,7 +34,22 @@ test-asan: deps
 	cmake --build --preset asan -j $(JOBS)
 	ctest --preset asan -j $(JOBS)
 
-test: test-release test-asan example
+test: test-release test-asan example fuzz-smoke
+
+# libFuzzer harnesses (fuzz/, preset `fuzz`: Clang, ASan + UBSan): only the library modules the
+# harnesses link and the harnesses are built. `make fuzz` runs each for FUZZ_S seconds on a copy
+# of its seed corpus; `make fuzz-smoke` (part of `make test`) for 10 s. Any finding fails.
+FUZZ_S ?= 300
+FUZZ_JOBS ?= $(JOBS)
+fuzz-build: deps
+	cmake --preset fuzz > /dev/null
+	cmake --build --preset fuzz -j $(FUZZ_JOBS)
+
+fuzz: fuzz-build
+	fuzz/run.sh $(FUZZ_S) build-fuzz
+
+fuzz-smoke: fuzz-build
+	fuzz/run.sh 10 build-fuzz
 
 # Proves the exported package: install into a scratch prefix, build examples/consumer against it.
 example: build
@@ -61,4 +77,4 @@ format-check:
 	clang-format --dry-run -Werror $$(git ls-files '*.hpp' '*.cpp')
 
 clean:
-	rm -rf build build-asan
+	rm -rf build build-asan build-fuzz

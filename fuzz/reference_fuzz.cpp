@@ -1,0 +1,13 @@
+// libFuzzer harness: the reference trajectory CSV (io/reference_csv.hpp).
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+
+#include "fogcal/io/reference_csv.hpp"
+#include "fuzz_input.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  return fogcal::fuzz::run_reader(data, size, ".csv", [](const std::filesystem::path& p) {
+    (void)fogcal::read_reference_csv(p);
+  });
+}

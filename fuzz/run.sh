@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# Runs every libFuzzer harness of build-fuzz/bin for SECONDS seconds each on a copy of its seed
+# corpus (fuzz/corpus/<name>/, copied into build-fuzz/fuzz-work/<name>/corpus, which keeps what
+# earlier runs found) with its dictionary; exits non-zero when any harness reports a finding
+# (crash, sanitizer report, leak, timeout, out-of-memory), whose reproducer is left in
+# build-fuzz/fuzz-work/<name>/. Usage: fuzz/run.sh SECONDS [BUILD_DIR] [NAME...]
+set -u
+seconds=${1:?usage: fuzz/run.sh SECONDS [BUILD_DIR] [NAME...]}
+build=${2:-build-fuzz}
+shift $(( $# >= 2 ? 2 : 1 ))
+src=$(cd "$(dirname "$0")" && pwd)
+names=("$@")
+if [ ${#names[@]} -eq 0 ]; then
+  for d in "$src"/corpus/*/; do names+=("$(basename "$d")"); done
+fi
+# Largest input per format: JSON files are small, logs get room for a few hundred samples.
+max_len() {
+  case $1 in
+    coefficients|prior|noise_model|trajectory|mcs_scenario) echo 4096 ;;
+    psins_bin) echo 8192 ;;
+    *) echo 16384 ;;
+  esac
+}
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:allocator_may_return_null=0}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+failed=()
+summary=()
+for name in "${names[@]}"; do
+  bin=$build/bin/fuzz_$name
+  [ -x "$bin" ] || { echo "fuzz: $bin missing (build the fuzz preset)"; failed+=("$name"); continue; }
+  work=$build/fuzz-work/$name
+  mkdir -p "$work/corpus"
+  cp -n "$src/corpus/$name"/* "$work/corpus/" 2>/dev/null
+  log=$work/last.log
+  echo "fuzz: $name for ${seconds}s"
+  nice "$bin" "$work/corpus" -dict="$src/dict/$name.dict" -max_len="$(max_len "$name")" \
+    -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 -print_final_stats=1 \
+    -artifact_prefix="$work/" > "$log" 2>&1
+  rc=$?
+  execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
+  summary+=("$(printf '%-14s %10s executions  exit %d' "$name" "${execs:-?}" "$rc")")
+  if [ $rc -ne 0 ]; then
+    failed+=("$name")
+    echo "fuzz: $name FOUND something (exit $rc), log $log:"
+    grep -E "ERROR|SUMMARY|runtime error|terminate|what\(\)|Test unit written" "$log" | head -20
+  fi
+done
+printf '%s\n' "${summary[@]}"
+if [ ${#failed[@]} -ne 0 ]; then
+  echo "fuzz: findings or failures in: ${failed[*]}"
+  exit 1
+fi
+echo "fuzz: no findings in ${#names[@]} harnesses"
