@@ -1,5 +1,6 @@
 #include "io/detail/line_scanner.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstring>
@@ -62,7 +63,10 @@ LineScanner::LineScanner(const fs::path& path, std::size_t buffer_bytes) : sourc
   file_bytes_ = static_cast<std::size_t>(check_input_file(path));
   file_ = std::fopen(path.c_str(), "rb");
   if (file_ == nullptr) throw_input_error(source_, 0, "cannot be opened for reading");
-  buf_.resize(std::max<std::size_t>(buffer_bytes, 4096));
+  // A small file needs no more than its size (+1 to see the end in the first read); the
+  // buffer grows for longer lines anyway.
+  const std::size_t most = std::max<std::size_t>(buffer_bytes, 4096);
+  buf_.resize(std::clamp<std::size_t>(file_bytes_ + 1, 4096, most));
 }
 
 LineScanner::~LineScanner() {
