@@ -8,6 +8,6 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   return fogcal::fuzz::run_reader(data, size, ".json", [](const std::filesystem::path& p) {
-    (void)fogcal::read_mcs_scenario(p);
+    (void)fogcal::calib::read_mcs_scenario(p);
   });
 }
