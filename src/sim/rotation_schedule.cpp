@@ -50,7 +50,7 @@ struct TourCounts {
 bool extend_tour(std::vector<CubeMatrix>& path, TourCounts& used) {
   if (path.size() == 24) return true;
   const CubeMatrix c = path.back();  // a copy: the recursion below grows `path`
-  int up = 0;  // the body axis pointing up or down
+  int up = 0;                        // the body axis pointing up or down
   for (int a = 0; a < 3; ++a) {
     if (c(2, a) != 0) up = a;
   }
