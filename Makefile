@@ -49,6 +49,7 @@ fuzz: fuzz-build
 	fuzz/run.sh $(FUZZ_S) build-fuzz
 
 fuzz-smoke: fuzz-build
+	fuzz/selftest/run_test.sh build-fuzz
 	fuzz/run.sh 10 build-fuzz
 
 # Proves the exported package: install into a scratch prefix, build examples/consumer against it.

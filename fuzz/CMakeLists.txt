@@ -18,3 +18,10 @@ foreach(source IN LISTS FOGCAL_FUZZ_SOURCES)
   target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
   add_dependencies(fogcal_fuzzers fuzz_${name})
 endforeach()
+
+# The planted self-test harness of fuzz/run.sh (fuzz/selftest/run_test.sh, `make fuzz-smoke`).
+add_executable(fuzz_selftest_planted ${CMAKE_CURRENT_SOURCE_DIR}/selftest/planted_fuzz.cpp)
+target_link_libraries(fuzz_selftest_planted PRIVATE fogcal_core fogcal_warnings)
+target_link_options(fuzz_selftest_planted PRIVATE -fsanitize=fuzzer)
+target_compile_options(fuzz_selftest_planted PRIVATE -fsanitize=fuzzer)
+add_dependencies(fogcal_fuzzers fuzz_selftest_planted)

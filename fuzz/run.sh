@@ -8,7 +8,8 @@ set -u
 seconds=${1:?usage: fuzz/run.sh SECONDS [BUILD_DIR] [NAME...]}
 build=${2:-build-fuzz}
 shift $(( $# >= 2 ? 2 : 1 ))
-src=$(cd "$(dirname "$0")" && pwd)
+# FUZZ_ROOT: where corpus/ and dict/ are (default: this folder; fuzz/selftest uses another).
+src=${FUZZ_ROOT:-$(cd "$(dirname "$0")" && pwd)}
 names=("$@")
 if [ ${#names[@]} -eq 0 ]; then
   for d in "$src"/corpus/*/; do names+=("$(basename "$d")"); done

@@ -7,6 +7,12 @@
 
 namespace fogcal::cli {
 
+void require_gnuplot() {
+  if (!report::gnuplot_available()) {
+    throw InputError("a plot needs gnuplot on PATH (`make deps` installs gnuplot-nox)");
+  }
+}
+
 void declare_outputs(const std::vector<std::string>& files, const std::vector<std::string>& figures,
                      bool force) {
   std::vector<std::filesystem::path> paths;
@@ -20,14 +26,24 @@ void declare_outputs(const std::vector<std::string>& files, const std::vector<st
     paths.insert(paths.end(), {ff.image, ff.csv, ff.script});
     plots = true;
   }
-  if (plots && !report::gnuplot_available()) {
-    throw InputError("a plot needs gnuplot on PATH (`make deps` installs gnuplot-nox)");
-  }
+  if (plots) require_gnuplot();
   if (OutputTransaction* tx = OutputTransaction::active()) {
     tx->declare(paths, force, "outputs of this command");
   } else {
     for (const auto& p : paths) check_output_path(p, force);
   }
+}
+
+CLI::Option* add_position_option(CLI::App& app, const std::string& name,
+                                 std::optional<Geodetic>& target, const std::string& help) {
+  return app
+      .add_option_function<std::vector<double>>(
+          name,
+          [&target](const std::vector<double>& v) {
+            target = Geodetic::from_degrees(v.at(0), v.at(1), v.at(2));
+          },
+          help)
+      ->expected(3);
 }
 
 int& exit_code() {

@@ -4,12 +4,14 @@
 #pragma once
 
 #include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 
 #include "fogcal/core/enum_names.hpp"
+#include "fogcal/geo/geodetic.hpp"
 #include "fogcal/io/static_data.hpp"
 #include "fogcal/sim/gyro_noise.hpp"
 
@@ -24,6 +26,9 @@ int& exit_code();
 void declare_outputs(const std::vector<std::string>& files, const std::vector<std::string>& figures,
                      bool force);
 
+/// InputError unless gnuplot is on PATH (every figure needs it).
+void require_gnuplot();
+
 /// An option bound to an enum, parsed and listed through the library's name table.
 template <typename E, std::size_t N>
 CLI::Option* add_enum(CLI::App& app, const std::string& name, E& target,
@@ -37,6 +42,10 @@ CLI::Option* add_enum(CLI::App& app, const std::string& name, E& target,
       ->check(CLI::IsMember(enum_names(table)))
       ->default_str(std::string(enum_name(table, target)));
 }
+
+/// A position option LAT_DEG LON_DEG H_M, converted once into `target`.
+CLI::Option* add_position_option(CLI::App& app, const std::string& name,
+                                 std::optional<Geodetic>& target, const std::string& help);
 
 /// The gyro noise flags: --noise FILE (a noise model, e.g. from `fogcal allan`) or the
 /// datasheet figures, defaults the paper's Table 4 sensor (GyroNoiseOptions).

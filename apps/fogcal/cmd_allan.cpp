@@ -7,7 +7,6 @@
 #include "cli_options.hpp"
 #include "cli_progress.hpp"
 #include "commands.hpp"
-#include "fogcal/core/error.hpp"
 #include "fogcal/report/allan_report.hpp"
 
 namespace fogcal::cli {
@@ -15,7 +14,7 @@ namespace fogcal::cli {
 namespace {
 
 struct AllanArgs {
-  std::string file, coefficients, axes;
+  std::string file, coefficients;
   bool full_overlap = false, force = false;
   report::AllanInputOptions in;
   report::AllanReportOptions o;
@@ -29,37 +28,16 @@ void run(AllanArgs& a) {
     a.in.coefficients = read_coefficients(a.coefficients);
     a.in.coefficients_source = a.coefficients;
   }
-  if (!a.axes.empty()) {
-    a.in.axes = report::parse_allan_axes(a.axes);
-    a.in.axes_explicit = true;
-  }
   a.o.allan.overlap = a.full_overlap ? noise::AllanOverlap::full : noise::AllanOverlap::fast;
-  // The ranges are checked here too, so that the messages name the command-line options.
-  if (!(a.o.fit_tau_max_s > a.o.fit_tau_min_s)) {
-    throw_option_error(
-        "--fit-tau-min/--fit-tau-max",
-        fmt::format("the fit range [{}, {}] s is empty", a.o.fit_tau_min_s, a.o.fit_tau_max_s));
-  }
-  if (!(a.in.end_s > a.in.start_s)) {
-    throw_option_error("--start/--end",
-                       fmt::format("the window [{}, {}] s is empty", a.in.start_s, a.in.end_s));
-  }
-  a.o.validate();
+  a.o.validate();  // the library judges every value (a.in when reading)
   report::ProgressReporter progress(stderr, a.progress.options());
   report::AllanInput input = report::read_allan_input(a.file, a.in, progress.fraction("reading"));
   progress.finish();
-  fmt::print("{}: {} samples at {:.6g} s ({:.6g} s from t = {:.6g} s), {}; gyro {} -> {}\n",
-             input.source, input.samples, input.dt_s, input.duration_s, input.t_begin_s,
-             input.format, input.raw_gyro_unit, input.gyro_unit());
+  fmt::print("{}\n", input.summary());
   const report::AllanReport r =
       report::analyse_allan(std::move(input), a.o, progress.fraction("Allan deviation and fit"));
   progress.finish();
-  fmt::print("{}\n{} deviation, {:.1f} % intervals, {} bootstrap replicates, seed {}:\n{}",
-             r.static_check.summary(), noise::to_string(a.o.allan.kind),
-             100.0 * a.o.allan.confidence, a.o.fit.bootstrap_replicates, a.o.fit.seed,
-             report::allan_text(r));
-  for (const std::string& n : r.notes) fmt::print("note: {}\n", n);
-  fmt::print("{}", a.outputs.write(r, a.force));
+  fmt::print("{}{}", report::allan_console(r, a.o), a.outputs.write(r, a.force));
 }
 
 }  // namespace
@@ -84,32 +62,27 @@ void register_allan(CLI::App& app) {
   sub->add_flag("--full-overlap", a->full_overlap,
                 "Overlapping deviation at every cluster start (default: the fast strided mode)");
   sub->add_option("--per-decade", a->o.allan.per_decade, "Cluster times per decade (8..20)")
-      ->check(CLI::Range(8, 20))
       ->capture_default_str();
-  sub->add_option("--axes", a->axes,
-                  "Axes to analyse, comma-separated: gx,gy,gz,ax,ay,az (default: all the log has)");
+  sub->add_option_function<std::string>(
+      "--axes",
+      [a](const std::string& s) {
+        a->in.axes = report::parse_allan_axes(s);
+        a->in.axes_explicit = true;
+      },
+      "Axes to analyse, comma-separated: gx,gy,gz,ax,ay,az (default: all the log has)");
   sub->add_option("--start", a->in.start_s, "Analyse from this time stamp on (s, the log's time)");
   sub->add_option("--end", a->in.end_s, "Analyse up to this time stamp (s, the log's time)");
   sub->add_option("--bootstrap", a->o.fit.bootstrap_replicates,
                   "Bootstrap replicates of the fit's errors (0 = naive errors, too small; >= 10)")
-      ->check(CLI::Validator(
-          [](std::string& s) {
-            const bool ok = s == "0" || CLI::Range(10, 10000)(s).empty();
-            return ok ? std::string() : "'" + s + "' must be 0 or an integer in 10..10000";
-          },
-          "0 or 10..10000"))
       ->capture_default_str();
   sub->add_option("--static-window", a->o.static_check.window_s,
                   "Window of the static check, s (shortened to give >= 10 windows)")
-      ->check(CLI::PositiveNumber)
       ->capture_default_str();
   sub->add_option("--static-threshold", a->o.static_check.threshold_sigma,
                   "Static check: a window departs beyond this many robust spreads")
-      ->check(CLI::Range(1.0, 1e6))
       ->capture_default_str();
   sub->add_option("--fit-tau-min", a->o.fit_tau_min_s,
-                  "Fit only tau >= this (s): leave out what the power-law model does not describe")
-      ->check(CLI::NonNegativeNumber);
+                  "Fit only tau >= this (s): leave out what the power-law model does not describe");
   sub->add_option("--fit-tau-max", a->o.fit_tau_max_s, "Fit only tau <= this (s)");
   sub->add_option("--json", a->outputs.json,
                   "Write the report as JSON (also a --noise model file)");

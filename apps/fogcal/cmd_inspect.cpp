@@ -1,18 +1,15 @@
 // fogcal inspect: per-position mean rates and norms of a static data set and, given
 // coefficients, the indicators sigma and rms.
-#include <cmath>
 #include <memory>
+#include <optional>
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
 #include "cli_options.hpp"
 #include "commands.hpp"
 #include "fogcal/core/output_file.hpp"
 #include "fogcal/io/static_data.hpp"
-#include "fogcal/model/coefficients.hpp"
-#include "fogcal/model/fog_model.hpp"
-#include "fogcal/model/indicator.hpp"
+#include "fogcal/report/inspect_report.hpp"
 
 namespace fogcal::cli {
 
@@ -29,53 +26,12 @@ struct InspectArgs {
 void run(const InspectArgs& a) {
   declare_outputs({a.json}, {}, a.force);
   const StaticData data = load_static_data(a.file, a.data);
-  const StaticPositions& p = data.positions;
-  const bool have_c = !a.coefficients.empty();
-  const Coefficients c = have_c ? read_coefficients(a.coefficients) : Coefficients::ideal(1.0);
-  nlohmann::ordered_json j;
-  j["file"] = a.file;
-  j["positions"] = p.size();
-  j["quadric_rank"] = p.quadric_rank();
-  fmt::print("{}: {} static positions (quadric rank {} of 9 needed)\n", a.file, p.size(),
-             p.quadric_rank());
-  fmt::print("{:>8} {:>9} {:>16} {:>16} {:>16} {:>14}{}\n", "position", "dwell_s", "Ngx", "Ngy",
-             "Ngz", "|N|", have_c ? "  |w_hat| deg/h   r_k deg/h" : "");
-  auto rows = nlohmann::ordered_json::array();
-  const Eigen::VectorXd r = norm_residuals(c.data(), p.N);
-  for (int k = 0; k < p.size(); ++k) {
-    const Eigen::Vector3d n = p.N.row(k).transpose();
-    const auto ks = static_cast<std::size_t>(k);
-    nlohmann::ordered_json row;
-    row["position"] = p.labels[ks];
-    row["dwell_s"] = p.dwell_s[ks];
-    row["N"] = {n[0], n[1], n[2]};
-    row["norm"] = n.norm();
-    std::string extra;
-    if (have_c) {
-      const Eigen::Vector3d w = compensate(c, n);
-      row["w_hat_dph"] = {w[0], w[1], w[2]};
-      row["w_hat_norm_dph"] = w.norm();
-      row["residual_dph"] = r[k];
-      extra = fmt::format("  {:14.8f} {:+12.3e}", w.norm(), r[k]);
-    }
-    rows.push_back(row);
-    fmt::print("{:>8} {:9.2f} {:16.6f} {:16.6f} {:16.6f} {:14.6f}{}\n", p.labels[ks], p.dwell_s[ks],
-               n[0], n[1], n[2], n.norm(), extra);
-  }
-  j["rows"] = rows;
-  if (have_c) {
-    const double sigma = indicator_sigma(c.data(), p.N);
-    const double rms = indicator_rms(c.data(), p.N);
-    j["sigma"] = sigma;
-    j["rms"] = rms;
-    j["coefficients"] = a.coefficients;
-    fmt::print(
-        "indicators with {}: sigma = {:.6e} (deg/h)^2, rms = {:.6e} (deg/h)^2, "
-        "max |r_k| = {:.3e} deg/h\n",
-        a.coefficients, sigma, rms, r.cwiseAbs().maxCoeff());
-  }
+  std::optional<Coefficients> c;
+  if (!a.coefficients.empty()) c = read_coefficients(a.coefficients);
+  const report::InspectReport r = report::inspect_report(data.positions, a.file, c, a.coefficients);
+  fmt::print("{}", r.text);
   if (!a.json.empty()) {
-    write_text_file(a.json, j.dump(2) + "\n", a.force);
+    write_text_file(a.json, r.json.dump(2) + "\n", a.force);
     fmt::print("wrote {}\n", a.json);
   }
 }

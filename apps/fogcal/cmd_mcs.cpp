@@ -11,17 +11,16 @@
 #include "cli_progress.hpp"
 #include "commands.hpp"
 #include "fogcal/calib/mcs_study.hpp"
-#include "fogcal/core/error.hpp"
 #include "fogcal/core/output_file.hpp"
-#include "fogcal/report/figure.hpp"
 #include "fogcal/report/mcs_report.hpp"
+#include "swarm_flags.hpp"
 
 namespace fogcal::cli {
 
 namespace {
 
 struct McsArgs {
-  std::string scenario, prior, json, table, plots;
+  std::string scenario, json, table, plots;
   bool no_traces = false, force = false;
   NoiseFlags noise;
   ProgressFlags progress;
@@ -37,25 +36,23 @@ void run(McsArgs& a, const CLI::App& sub) {
     if (sub.count("--runs")) o.runs = a.o.runs;
     if (sub.count("--seed")) o.seed = a.o.seed;
     if (sub.count("--truth")) o.truth_mode = a.o.truth_mode;
+    if (sub.count("--prior")) o.estimators.three_phase.prior = a.o.estimators.three_phase.prior;
   }
-  if (!a.prior.empty()) o.estimators.three_phase.prior = calib::read_prior(a.prior);
   if (a.scenario.empty() || !a.noise.file.empty() || sub.count("--arw") ||
       sub.count("--bias-instability")) {
     o.scenario.noise = a.noise.options(sub);
   }
   if (a.no_traces) o.trace_methods.clear();
   o.validate();
-  // Every output path is checked before the computation.
-  for (const std::string& p : {a.json, a.table}) {
-    if (!p.empty()) check_output_path(p, a.force);
-  }
+  std::vector<std::string> outputs{a.json, a.table};
   if (!a.plots.empty()) {
-    if (!report::gnuplot_available()) throw_input_error("--plots", 0, "gnuplot is not on PATH");
+    require_gnuplot();
     std::filesystem::create_directories(a.plots);
     for (const auto& p : report::mcs_figure_paths(a.plots, !o.trace_methods.empty())) {
-      check_output_path(p, a.force);
+      outputs.push_back(p.string());
     }
   }
+  declare_outputs(outputs, {}, a.force);  // every output checked before the computation
   report::ProgressReporter progress(stderr, a.progress.options());
   const calib::McsStudyResult r = calib::run_mcs_study(o, progress.staged_counter());
   progress.finish();
@@ -70,7 +67,6 @@ void run(McsArgs& a, const CLI::App& sub) {
 
 void register_mcs(CLI::App& app) {
   auto a = std::make_shared<McsArgs>();
-  calib::ThreePhaseOptions& tp = a->o.estimators.three_phase;
   auto* sub = app.add_subcommand(
       "mcs",
       "Simulated Monte Carlo study: Table 3 per method with RMSE, the fraction held by the "
@@ -86,16 +82,11 @@ void register_mcs(CLI::App& app) {
   add_enum(*sub, "--truth", a->o.truth_mode, calib::kTruthModeNames,
            "Where the truth comes from: drawn from the prior around the preset, or = preset (the "
            "paper's set-up, the truth at the centre of every box)");
-  add_enum(*sub, "--box", tp.box, calib::kBoxKindNames, "Swarms' search box");
-  sub->add_option("--prior", a->prior, "Prior JSON (see `recalibrate --help`)")
-      ->check(CLI::ExistingFile);
   sub->add_option("--runs", a->o.runs, "Monte Carlo runs")->capture_default_str();
   sub->add_option("--seed", a->o.seed, "Master seed")->capture_default_str();
   sub->add_option("--threads", a->o.threads, "Worker threads (0 = all cores)")
       ->capture_default_str();
-  add_enum(*sub, "--indicator", tp.indicator, kIndicatorNames, "Swarms' indicator");
-  add_enum(*sub, "--phases", tp.mode, calib::kPhaseModeNames, "Swarms: paper phases or joint");
-  sub->add_option("--max-cycles", tp.max_cycles, "Three-phase cycle cap")->capture_default_str();
+  add_swarm_flags(*sub, a->o.estimators.three_phase, false);
   a->noise.add(*sub, "of the simulated triad (and of the bound)");
   sub->add_option("--traces", a->o.trace_methods,
                   "Fig. 4: methods whose phase-1 convergence is traced")

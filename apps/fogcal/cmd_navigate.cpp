@@ -23,7 +23,6 @@ struct NavigateArgs {
   std::string imu, reference, out, json, plot;
   ImuFormat format = ImuFormat::automatic;
   std::vector<std::string> coefficients;
-  std::vector<double> position;  // lat_deg lon_deg h_m
   nav::NavigateOptions o;
   bool no_prediction = false, force = false;
   ProgressFlags progress;
@@ -31,11 +30,9 @@ struct NavigateArgs {
 
 void run(NavigateArgs& a) {
   const report::NavigatePlotPaths plot = report::navigate_plot_paths(a.plot);
-  std::vector<std::string> outputs = {a.out, a.json};
-  if (!a.plot.empty()) {
-    for (const auto& p : plot.all(!a.reference.empty())) outputs.push_back(p.string());
-  }
-  declare_outputs(outputs, {}, a.force);
+  declare_outputs({a.out, a.json},
+                  a.plot.empty() ? std::vector<std::string>() : plot.images(!a.reference.empty()),
+                  a.force);
   if (!a.out.empty() && a.coefficients.size() > 1) {
     throw_option_error("--out", "writes one trajectory: give one coefficient set");
   }
@@ -43,10 +40,6 @@ void run(NavigateArgs& a) {
   const std::vector<judge::CoefficientSet> sets = judge::read_coefficient_sets(a.coefficients);
   std::optional<TrajectoryLog> ref;
   if (!a.reference.empty()) ref = read_reference_csv(a.reference);
-  a.o.alignment.coarse_fraction = nav::default_coarse_fraction(a.o.alignment.method);
-  if (!a.position.empty()) {
-    a.o.initial_position = Geodetic::from_degrees(a.position[0], a.position[1], a.position[2]);
-  }
   a.o.keep_trajectory = !a.plot.empty() && ref;
   fmt::print("{}: samples at {} s, {} coefficient set(s){}\n", a.imu, reader->header().dt_s,
              sets.size(), ref ? ", reference " + a.reference : std::string());
@@ -64,28 +57,14 @@ void run(NavigateArgs& a) {
              report::navigate_sets_text(v, sets));
   if (out) out->commit();
   if (!a.json.empty()) {
-    nlohmann::ordered_json j = report::navigate_sets_json(v, sets);
-    j["imu"] = a.imu;
-    j["coefficients"] = a.coefficients.empty() ? "" : a.coefficients.front();
-    j["reference"] = a.reference;
+    const std::string first = a.coefficients.empty() ? "" : a.coefficients.front();
+    const auto j = report::navigate_sets_json(v, sets, {a.imu, first, a.reference});
     write_text_file(a.json, j.dump(2) + "\n", a.force);
   }
   if (a.plot.empty()) return;
-  std::vector<std::string> names;
-  std::vector<const nav::PositionErrors*> errors;
-  std::vector<const TrajectoryLog*> tracks;
-  for (std::size_t i = 0; i < v.runs.size(); ++i) {
-    names.push_back(i < sets.size() ? sets[i].name : "identity");
-    errors.push_back(&v.runs[i].errors);
-    tracks.push_back(&v.runs[i].trajectory);
-  }
-  report::write_figure(report::position_error_figure(names, errors), plot.errors, a.force);
-  fmt::print("wrote {}\n", plot.errors.string());
-  if (ref) {
-    report::write_figure(
-        report::trajectory_figure(names, tracks, &*ref, v.runs.front().initial_position),
-        plot.trajectory, a.force);
-    fmt::print("wrote {}\n", plot.trajectory.string());
+  for (const auto& p :
+       report::write_navigate_figures(v, sets, ref ? &*ref : nullptr, plot, a.force)) {
+    fmt::print("wrote {}\n", p.string());
   }
 }
 
@@ -111,9 +90,8 @@ void register_navigate(CLI::App& app) {
                   "Reference CSV t_s,lat_deg,lon_deg,h_m[,...] (GNSS/DGPS or truth): errors "
                   "against it; without it, against the start position")
       ->check(CLI::ExistingFile);
-  sub->add_option("--position", a->position,
-                  "Initial LAT_DEG LON_DEG H_M (default: the log header)")
-      ->expected(3);
+  add_position_option(*sub, "--position", a->o.initial_position,
+                      "Initial LAT_DEG LON_DEG H_M (default: the log header)");
   sub->add_option("--max-duration-s", a->o.max_duration_s, "Stop after this long (0 = whole log)");
   sub->add_option("--output-interval-s", a->o.output_interval_s, "Trajectory/error interval, s")
       ->capture_default_str();

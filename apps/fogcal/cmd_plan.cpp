@@ -1,6 +1,5 @@
 // fogcal plan: before the experiment, how long to dwell and at how many attitudes for a given
 // precision -- the Cramer-Rao bound against dwell time under the sensor's noise model.
-#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -10,7 +9,6 @@
 #include "cli_options.hpp"
 #include "commands.hpp"
 #include "fogcal/calib/planner.hpp"
-#include "fogcal/core/error.hpp"
 #include "fogcal/core/output_file.hpp"
 #include "fogcal/report/plan_report.hpp"
 #include "fogcal/sim/attitudes.hpp"
@@ -22,11 +20,9 @@ namespace {
 
 struct PlanArgs {
   std::vector<std::string> positions;
-  std::vector<double> target;
-  std::vector<double> dwell;
   std::string preset, json, csv, plot;
-  double lat_deg = 45.7;
   bool strict = false, force = false;
+  double lat_deg = calib::PlanOptions{}.site.lat_deg();
   std::uint64_t seed = 1;
   NoiseFlags noise;
   AccelNoiseFlags accel_noise;
@@ -36,17 +32,7 @@ struct PlanArgs {
 
 void run(PlanArgs& a, const CLI::App& sub) {
   declare_outputs({a.json, a.csv}, {a.plot}, a.force);
-  if (!a.target.empty()) {
-    if (a.target.size() != 3) {
-      throw_option_error("--target", fmt::format("needs three values K_ppm,bias_dph,"
-                                                 "misalign_arcsec (0 = not checked); got {}",
-                                                 a.target.size()));
-    }
-    a.o.target = {a.target[0], a.target[1], a.target[2]};
-  }
-  a.o.dwell_s = a.dwell;
-  require_in_range("--lat", a.lat_deg, -89.9, 89.9);
-  a.o.site = Geodetic::from_degrees(a.lat_deg, 0.0);
+  a.o.site = Geodetic::from_degrees(a.lat_deg, a.o.site.lon_deg(), a.o.site.h_m);
   if (!a.preset.empty()) a.o.preset = read_coefficients(a.preset);
   a.o.noise = a.noise.options(sub);
   a.o.sources = calib::SourceSet::parse(a.sources, "--sources");
@@ -60,13 +46,9 @@ void run(PlanArgs& a, const CLI::App& sub) {
   if (!a.csv.empty()) write_text_file(a.csv, report::plan_csv(r), a.force);
   if (!a.plot.empty()) {
     report::write_figure(report::plan_figure(r), a.plot, a.force);
-    const report::FigureFiles plot = report::figure_files(a.plot);
-    fmt::print("wrote {} (data {}, script {})\n", plot.image.string(), plot.csv.string(),
-               plot.script.string());
+    fmt::print("{}", report::figure_files(a.plot).written());
   }
-  bool reached = !a.o.target.any();
-  for (const calib::SetPlan& sp : r.sets) reached = reached || sp.dwell_reaching_target_s;
-  if (a.strict && !reached) exit_code() = 3;
+  if (a.strict && !r.target_reached()) exit_code() = 3;
 }
 
 }  // namespace
@@ -83,13 +65,16 @@ void register_plan(CLI::App& app) {
                   "Attitude sets to compare: 24 | 12 | random:N | attitudes CSV (repeat or "
                   "comma-separate; default 24)")
       ->delimiter(',');
-  sub->add_option("--target", a->target,
-                  "Target 1-sigma K_ppm,bias_dph,misalign_arcsec (0 = not checked), e.g. "
-                  "20,0.001,2")
+  sub->add_option_function<std::vector<double>>(
+         "--target",
+         [a](const std::vector<double>& t) {
+           a->o.target = {t.at(0), t.at(1), t.at(2)};
+         },
+         "Target 1-sigma K_ppm,bias_dph,misalign_arcsec (0 = not checked), e.g. 20,0.001,2")
       ->delimiter(',')
       ->expected(3);
   sub->add_option(
-         "--dwell", a->dwell,
+         "--dwell", a->o.dwell_s,
          "Dwell times to evaluate, s, comma-separated (default 30 s .. 30000 s (8.3 h), 3 per "
          "decade)")
       ->delimiter(',');

@@ -12,13 +12,14 @@
 #include "commands.hpp"
 #include "fogcal/calib/recalibration.hpp"
 #include "fogcal/core/output_file.hpp"
+#include "swarm_flags.hpp"
 
 namespace fogcal::cli {
 
 namespace {
 
 struct RecalibrateArgs {
-  std::string file, preset, prior, json, table, out;
+  std::string file, preset, json, table, out;
   double lat_deg = std::nan("");
   bool strict = false, force = false;
   StaticDataOptions data;
@@ -30,7 +31,6 @@ struct RecalibrateArgs {
 void run(RecalibrateArgs& a, const CLI::App& sub) {
   declare_outputs({a.json, a.table, a.out}, {}, a.force);
   if (!a.preset.empty()) a.o.preset = read_coefficients(a.preset);
-  if (!a.prior.empty()) a.o.estimators.three_phase.prior = calib::read_prior(a.prior);
   a.o.estimators.lm.noise = a.noise.options(sub);
   a.o.validate();
   StaticData data = load_static_data(a.file, a.data);
@@ -53,7 +53,6 @@ void run(RecalibrateArgs& a, const CLI::App& sub) {
 
 void register_recalibrate(CLI::App& app) {
   auto a = std::make_shared<RecalibrateArgs>();
-  calib::ThreePhaseOptions& tp = a->o.estimators.three_phase;
   auto* sub = app.add_subcommand(
       "recalibrate",
       "Recalibrate the 12 coefficients from multi-position static data (positions CSV, samples "
@@ -67,28 +66,7 @@ void register_recalibrate(CLI::App& app) {
   sub->add_option("--method", a->o.method, calib::estimator_choices())
       ->check(CLI::IsMember(calib::estimator_names()))
       ->capture_default_str();
-  add_enum(*sub, "--indicator", tp.indicator, kIndicatorNames,
-           "Swarms: sigma (paper eq. 14, ill-posed) or rms");
-  add_enum(*sub, "--phases", tp.mode, calib::kPhaseModeNames,
-           "Swarms: the paper's cyclic K, w0, E phases or one joint swarm over the 9 observable");
-  add_enum(*sub, "--box", tp.box, calib::kBoxKindNames,
-           "Swarms: search box from the prior (--prior) or the paper's Table 1 relative to the "
-           "preset");
-  sub->add_option("--prior", a->prior,
-                  "Prior JSON {scale_factor_ppm, bias_dph, misalignment_arcsec}: half-widths of "
-                  "the search box around the preset (default 500 ppm, 0.05 deg/h, 60 arcsec)")
-      ->check(CLI::ExistingFile);
-  sub->add_option("--max-cycles", tp.max_cycles, "Swarms: three-phase cycle cap")
-      ->capture_default_str();
-  sub->add_option("--cf-min", tp.nafsa.cf_min, "NAFSA: contraction factor minimum (paper)")
-      ->capture_default_str();
-  sub->add_option("--cf-max", tp.nafsa.cf_max, "NAFSA: contraction factor maximum (paper)")
-      ->capture_default_str();
-  sub->add_option("--visual-floor", tp.nafsa.visual_floor,
-                  "NAFSA: Visual floor, fraction of the box half-width (paper: 0)")
-      ->capture_default_str();
-  sub->add_option("--try-number", tp.nafsa.try_number, "NAFSA: individual-behaviour attempts")
-      ->capture_default_str();
+  add_swarm_flags(*sub, a->o.estimators.three_phase, true);
   add_enum(*sub, "--weights", a->o.estimators.lm.weighting, calib::kWeightingNames,
            "Least squares: full covariance (generalised), per-position variances, or none");
   a->noise.add(*sub, "for the weights and the bound");

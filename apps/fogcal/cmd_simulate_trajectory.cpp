@@ -39,12 +39,7 @@ void run(SimTrajArgs& a) {
     spec.segments[0].duration_s = a.duration_h * 3600.0;
   }
   if (!a.coefficients.empty()) a.o.now = read_coefficients(a.coefficients);
-  if (a.no_noise) {
-    const ImuSimOptions quiet = ImuSimOptions::noise_free(a.o.now);
-    a.o.gyro_noise = quiet.gyro_noise;
-    a.o.accel = quiet.accel;
-    a.o.gnss = quiet.gnss;
-  }
+  if (a.no_noise) a.o.silence();
   a.o.gnss.enabled = !a.gnss.empty();
   fmt::print("simulating '{}': {:.2f} h, {} samples at {} Hz, seed {}\n", spec.name,
              spec.duration_s() / 3600.0, spec.samples(), spec.rate_hz, a.o.seed);

@@ -238,6 +238,12 @@ PlanResult plan_experiment(const PlanOptions& options) {
   return res;
 }
 
+bool PlanResult::target_reached() const {
+  bool reached = !options.target.any();
+  for (const SetPlan& sp : sets) reached = reached || sp.dwell_reaching_target_s.has_value();
+  return reached;
+}
+
 std::string PlanResult::summary() const {
   std::string s;
   const PlanTarget& t = options.target;

@@ -123,7 +123,6 @@ nav::NavigateOptions default_navigation(const TrajectorySpec& spec) {
     o.alignment.method = nav::AlignmentMethod::static_fine;
   } else if (spec.initial_speed_mps == 0.0 && first.kind != SegmentKind::accelerate) {
     o.alignment.method = nav::AlignmentMethod::moored;
-    o.alignment.coarse_fraction = nav::default_coarse_fraction(o.alignment.method);
   } else {
     o.alignment.method = nav::AlignmentMethod::reference;  // moving start: the header's attitude
   }

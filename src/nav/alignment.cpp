@@ -22,12 +22,16 @@ AlignmentMethod alignment_method_from_string(std::string_view s) {
 }
 
 double default_coarse_fraction(AlignmentMethod m) {
-  return m == AlignmentMethod::moored ? 0.5 : AlignmentOptions{}.coarse_fraction;
+  return m == AlignmentMethod::moored ? 0.5 : 0.3;
+}
+
+double AlignmentOptions::coarse_share() const {
+  return coarse_fraction.value_or(default_coarse_fraction(method));
 }
 
 void AlignmentOptions::validate() const {
   if (method != AlignmentMethod::reference) require_positive("alignment.align_s", align_s);
-  require_in_range("alignment.coarse_fraction", coarse_fraction, 0.05, 1.0);
+  if (coarse_fraction) require_in_range("alignment.coarse_fraction", *coarse_fraction, 0.05, 1.0);
   require_positive("alignment.kf_interval_s", kf_interval_s);
   require_positive("alignment.gyro_arw_deg_rth", gyro_arw_deg_rth);
   require_positive("alignment.accel_vrw_ug_rthz", accel_vrw_ug_rthz);
@@ -228,7 +232,7 @@ AlignmentResult align(const ImuLog& log, const Geodetic& pos, const AlignmentOpt
       break;
     case AlignmentMethod::static_fine: {
       const std::size_t nc = std::max<std::size_t>(
-          10, static_cast<std::size_t>(std::llround(o.coarse_fraction * static_cast<double>(n))));
+          10, static_cast<std::size_t>(std::llround(o.coarse_share() * static_cast<double>(n))));
       const double tc = log.t_s[nc - 1] - log.t_s[0] + log.dt_s;
       const Eigen::Vector3d f =
           log.dv_mps.leftCols(static_cast<Eigen::Index>(nc)).rowwise().sum() / tc;
@@ -240,7 +244,7 @@ AlignmentResult align(const ImuLog& log, const Geodetic& pos, const AlignmentOpt
     }
     case AlignmentMethod::moored: {
       const std::size_t nc = std::max<std::size_t>(
-          10, static_cast<std::size_t>(std::llround(o.coarse_fraction * static_cast<double>(n))));
+          10, static_cast<std::size_t>(std::llround(o.coarse_share() * static_cast<double>(n))));
       q = inertial_frame_alignment(log, nc, pos);
       if (nc < n) q = fine_alignment(log, nc, n, q, pos, o);
       break;

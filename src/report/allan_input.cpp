@@ -238,6 +238,12 @@ std::array<bool, kAllanAxes> parse_allan_axes(std::string_view text) {
   return axes;
 }
 
+std::string AllanInput::summary() const {
+  return fmt::format("{}: {} samples at {:.6g} s ({:.6g} s from t = {:.6g} s), {}; gyro {} -> {}",
+                     source, samples, dt_s, duration_s, t_begin_s, format, raw_gyro_unit,
+                     gyro_unit());
+}
+
 AllanInput read_allan_input(const fs::path& path, const AllanInputOptions& o,
                             const std::function<void(double)>& progress) {
   o.validate();

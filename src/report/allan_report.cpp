@@ -551,6 +551,15 @@ std::string allan_csv(const AllanReport& r) {
   return s;
 }
 
+std::string allan_console(const AllanReport& r, const AllanReportOptions& o) {
+  std::string s = fmt::format(
+      "{}\n{} deviation, {:.1f} % intervals, {} bootstrap replicates, seed {}:\n{}",
+      r.static_check.summary(), noise::to_string(o.allan.kind), 100.0 * o.allan.confidence,
+      o.fit.bootstrap_replicates, o.fit.seed, allan_text(r));
+  for (const std::string& n : r.notes) s += fmt::format("note: {}\n", n);
+  return s;
+}
+
 std::string allan_text(const AllanReport& r) {
   std::string s;
   for (const AllanAxisReport& x : r.axes) {
@@ -796,10 +805,8 @@ std::string AllanOutputs::write(const AllanReport& r, bool force) const {
     lines += fmt::format("wrote {}\n", csv);
   }
   if (!plot.empty()) {
-    const FigureFiles f = figure_files(plot);
     write_figure(allan_figure(r), plot, force);
-    lines += fmt::format("wrote {} (data {}, script {})\n", f.image.string(), f.csv.string(),
-                         f.script.string());
+    lines += figure_files(plot).written();
   }
   return lines;
 }

@@ -320,6 +320,11 @@ void write_panels(const std::vector<const Figure*>& panels, const std::string& p
 
 }  // namespace
 
+std::string FigureFiles::written() const {
+  return fmt::format("wrote {} (data {}, script {})\n", image.string(), csv.string(),
+                     script.string());
+}
+
 FigureFiles figure_files(const fs::path& path) {
   FigureFiles f;
   if (path.empty()) return f;

@@ -108,13 +108,9 @@ Figure trajectory_figure(const std::vector<std::string>& names,
   return f;
 }
 
-std::vector<std::filesystem::path> NavigatePlotPaths::all(bool with_trajectory) const {
-  std::vector<std::filesystem::path> out;
-  for (const auto* p : {&errors, &trajectory}) {
-    if (p == &trajectory && !with_trajectory) continue;
-    const FigureFiles f = figure_files(*p);
-    out.insert(out.end(), {f.image, f.csv, f.script});
-  }
+std::vector<std::string> NavigatePlotPaths::images(bool with_trajectory) const {
+  std::vector<std::string> out{errors.string()};
+  if (with_trajectory) out.push_back(trajectory.string());
   return out;
 }
 
@@ -126,6 +122,27 @@ NavigatePlotPaths navigate_plot_paths(const std::filesystem::path& plot) {
   stem.replace_extension();
   p.trajectory = stem.string() + "_trajectory" + f.image.extension().string();
   return p;
+}
+
+std::vector<std::filesystem::path> write_navigate_figures(
+    const judge::LogVerdict& v, const std::vector<judge::CoefficientSet>& sets,
+    const TrajectoryLog* reference, const NavigatePlotPaths& paths, bool force) {
+  std::vector<std::string> names;
+  std::vector<const nav::PositionErrors*> errors;
+  std::vector<const TrajectoryLog*> tracks;
+  for (std::size_t i = 0; i < v.runs.size(); ++i) {
+    names.push_back(i < sets.size() ? sets[i].name : "identity");
+    errors.push_back(&v.runs[i].errors);
+    tracks.push_back(&v.runs[i].trajectory);
+  }
+  write_figure(position_error_figure(names, errors), paths.errors, force);
+  std::vector<std::filesystem::path> written{paths.errors};
+  if (reference != nullptr && !v.runs.empty()) {
+    write_figure(trajectory_figure(names, tracks, reference, v.runs.front().initial_position),
+                 paths.trajectory, force);
+    written.push_back(paths.trajectory);
+  }
+  return written;
 }
 
 }  // namespace fogcal::report

@@ -40,7 +40,8 @@ nlohmann::ordered_json sensitivity_json(const nav::ErrorSensitivity& s, const st
 }
 
 nlohmann::ordered_json navigate_sets_json(const judge::LogVerdict& v,
-                                          const std::vector<judge::CoefficientSet>& sets) {
+                                          const std::vector<judge::CoefficientSet>& sets,
+                                          const NavigateInputs& inputs) {
   nlohmann::ordered_json j = navigate_json(v.runs.front());
   auto arr = nlohmann::ordered_json::array();
   for (std::size_t i = 0; i < v.runs.size(); ++i) {
@@ -63,6 +64,9 @@ nlohmann::ordered_json navigate_sets_json(const judge::LogVerdict& v,
                          "final (North, East) error per unit of each coefficient, measured on "
                          "this log at the first set by forward differences");
   }
+  j["imu"] = inputs.imu;
+  j["coefficients"] = inputs.coefficients;
+  j["reference"] = inputs.reference;
   return j;
 }
 

@@ -48,11 +48,15 @@ void ImuSimOptions::validate() const {
 ImuSimOptions ImuSimOptions::noise_free(const Coefficients& now) {
   ImuSimOptions o;
   o.now = now;
-  o.gyro_noise = GyroNoiseOptions::none();
-  o.accel = AccelErrorOptions::none();
-  o.gnss.horizontal_sigma_m = 0.0;
-  o.gnss.vertical_sigma_m = 0.0;
+  o.silence();
   return o;
+}
+
+void ImuSimOptions::silence() {
+  gyro_noise = GyroNoiseOptions::none();
+  accel = AccelErrorOptions::none();
+  gnss.horizontal_sigma_m = 0.0;
+  gnss.vertical_sigma_m = 0.0;
 }
 
 namespace {

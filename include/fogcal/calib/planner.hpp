@@ -105,6 +105,8 @@ struct PlanResult {
   PlanOptions options;
   std::vector<SetPlan> sets;
   std::string summary() const;  ///< a few lines: the answer per attitude set
+  /// True when no target is set or some attitude set reaches it.
+  bool target_reached() const;
 };
 
 /// The default grid: 30 s .. 30000 s (8.3 h), 3 per decade.

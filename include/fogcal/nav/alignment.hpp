@@ -59,8 +59,9 @@ double default_coarse_fraction(AlignmentMethod m);
 
 struct AlignmentOptions {
   AlignmentMethod method = AlignmentMethod::static_fine;
-  double align_s = 300.0;            ///< window length (not used by reference)
-  double coarse_fraction = 0.3;      ///< share of the window used by the coarse stage
+  double align_s = 300.0;  ///< window length (not used by reference)
+  /// Share of the window used by the coarse stage; unset: default_coarse_fraction(method).
+  std::optional<double> coarse_fraction;
   double kf_interval_s = 0.1;        ///< Kalman update interval
   double gyro_arw_deg_rth = 0.01;    ///< filter process noise on phi (tuning), deg/sqrt(h)
   double accel_vrw_ug_rthz = 50.0;   ///< filter process noise on dv (tuning), ug/sqrt(Hz)
@@ -68,7 +69,8 @@ struct AlignmentOptions {
   double initial_tilt_deg = 1.0;     ///< filter prior after the coarse stage
   double initial_heading_deg = 5.0;
 
-  void validate() const;  ///< OptionError naming the field
+  void validate() const;        ///< OptionError naming the field
+  double coarse_share() const;  ///< coarse_fraction, or the method's default
 };
 
 struct AlignmentResult {

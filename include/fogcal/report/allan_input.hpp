@@ -104,6 +104,8 @@ struct AllanInput {
   double time_of(std::size_t k) const { return t_begin_s + static_cast<double>(k) * dt_s; }
   /// Gyro unit of the series: "deg/h" or "output units".
   std::string_view gyro_unit() const { return gyro_dph ? "deg/h" : "output units"; }
+  /// One line: file, samples, interval, duration, start, format and gyro units.
+  std::string summary() const;
 };
 
 /// Axes named in a comma-separated list ("gx,gy,az"); OptionError naming `--axes` otherwise.

@@ -141,6 +141,9 @@ std::string allan_csv(const AllanReport& r);
 /// Per axis one line: N, B, K (and Q, R when kept) +- one standard error in datasheet units,
 /// and what each kept term's slope says; dropped terms named.
 std::string allan_text(const AllanReport& r);
+/// What `fogcal allan` prints: the static check, the deviation's settings (`o`), allan_text
+/// and the notes.
+std::string allan_console(const AllanReport& r, const AllanReportOptions& o);
 
 /// Log-log Allan deviation per sensor (a gyro panel, an accelerometer panel when analysed):
 /// the curves with their confidence bands, the fitted terms as slope lines with labels, and

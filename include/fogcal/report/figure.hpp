@@ -137,6 +137,8 @@ std::string gnuplot_string(std::string_view s);
 /// empty path, InputError for a path not ending in .png or .svg.
 struct FigureFiles {
   std::filesystem::path csv, script, image;
+  /// "wrote IMAGE (data CSV, script GP)" and a newline, for a command's output.
+  std::string written() const;
 };
 FigureFiles figure_files(const std::filesystem::path& path);
 

@@ -14,6 +14,7 @@
 
 #include "fogcal/geo/geodetic.hpp"
 #include "fogcal/io/trajectory_log.hpp"
+#include "fogcal/judge/log_verdict.hpp"
 #include "fogcal/nav/metrics.hpp"
 #include "fogcal/report/figure.hpp"
 
@@ -32,9 +33,15 @@ Figure trajectory_figure(const std::vector<std::string>& names,
 /// .png or .svg) and, with a reference, the trajectories at <stem>_trajectory.<same ext>.
 struct NavigatePlotPaths {
   std::filesystem::path errors, trajectory;
-  /// Every file of both figures (images, CSVs, scripts), to check before navigating.
-  std::vector<std::filesystem::path> all(bool with_trajectory) const;
+  /// The images of both figures (each also writes its .csv and .gp beside it).
+  std::vector<std::string> images(bool with_trajectory) const;
 };
 NavigatePlotPaths navigate_plot_paths(const std::filesystem::path& plot);
+
+/// `navigate --plot`: the error figure of every run of `v` (named after `sets`, the identity
+/// run "identity") and, with a reference, the trajectory figure; returns the images written.
+std::vector<std::filesystem::path> write_navigate_figures(
+    const judge::LogVerdict& v, const std::vector<judge::CoefficientSet>& sets,
+    const TrajectoryLog* reference, const NavigatePlotPaths& paths, bool force);
 
 }  // namespace fogcal::report

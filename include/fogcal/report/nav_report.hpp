@@ -22,11 +22,17 @@ nlohmann::ordered_json navigate_json(const nav::NavigateResult& r);
 /// measured at), steps (the forward-difference steps), H_m_per_unit {name: [North, East]}}.
 nlohmann::ordered_json sensitivity_json(const nav::ErrorSensitivity& s, const std::string& note);
 
+/// The files a navigation read: keys imu, coefficients (the first set's file), reference.
+struct NavigateInputs {
+  std::string imu, coefficients, reference;
+};
+
 /// Several sets on one log: the first set's summary keys at the top (as navigate_json), then
-/// sets [{name, source, covariance_from, <summary keys>, predicted_final_error_m {mean, std}}]
-/// and linear_model (sensitivity_json) when predicted.
+/// sets [{name, source, covariance_from, <summary keys>, predicted_final_error_m {mean, std}}],
+/// linear_model (sensitivity_json) when predicted, and the inputs' keys.
 nlohmann::ordered_json navigate_sets_json(const judge::LogVerdict& v,
-                                          const std::vector<judge::CoefficientSet>& sets);
+                                          const std::vector<judge::CoefficientSet>& sets,
+                                          const NavigateInputs& inputs = {});
 
 /// One line per set: final, max, North, East and the prediction ± its propagated std.
 std::string navigate_sets_text(const judge::LogVerdict& v,

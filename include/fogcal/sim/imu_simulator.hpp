@@ -60,6 +60,8 @@ struct ImuSimOptions {
   void validate() const;  ///< OptionError naming the field
   /// No noise, no accelerometer errors, no GNSS noise (coefficients still applied).
   static ImuSimOptions noise_free(const Coefficients& now);
+  /// Removes the noise, the accelerometer errors and the GNSS noise; keeps everything else.
+  void silence();
 };
 
 struct ImuSimResult {

@@ -1,0 +1,15 @@
+// The swarm estimators' flags, shared by `recalibrate` and `mcs`: indicator, phases, search box
+// and its prior, the cycle cap and (optionally) NAFSA's knobs, bound into ThreePhaseOptions.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include "fogcal/calib/three_phase.hpp"
+
+namespace fogcal::cli {
+
+/// Registers --indicator, --phases, --box, --prior FILE (read when parsed), --max-cycles and,
+/// with `nafsa_knobs`, --cf-min, --cf-max, --visual-floor, --try-number, all bound into `tp`.
+void add_swarm_flags(CLI::App& app, calib::ThreePhaseOptions& tp, bool nafsa_knobs);
+
+}  // namespace fogcal::cli
