@@ -5,13 +5,12 @@
 #include <fmt/format.h>
 
 #include "fogcal/core/error.hpp"
+#include "fogcal/core/numbers.hpp"
 #include "fogcal/optim/registry.hpp"
 
 namespace fogcal::calib {
 
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 EstimatorOutput run_lm(const StaticPositions& d, const Coefficients& preset,
                        const EstimatorSettings& s, std::uint64_t) {

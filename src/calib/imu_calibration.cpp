@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 
 #include "fogcal/core/error.hpp"
+#include "fogcal/core/numbers.hpp"
 #include "fogcal/geo/earth.hpp"
 #include "fogcal/geo/units.hpp"
 
@@ -15,7 +16,6 @@ namespace fogcal::calib {
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kReducedChi2Low = 0.2;
 constexpr double kReducedChi2High = 5.0;
 constexpr double kOutlierSigma = 5.0;

@@ -10,14 +10,13 @@
 
 #include "fogcal/calib/information.hpp"
 #include "fogcal/core/error.hpp"
+#include "fogcal/core/numbers.hpp"
 #include "fogcal/geo/units.hpp"
 #include "optim/detail/ceres_options.hpp"
 
 namespace fogcal::calib {
 
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // Selection order (see the header): what the norm already gives first, the gauge and the
 // quadratic terms last.

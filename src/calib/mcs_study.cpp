@@ -198,6 +198,13 @@ McsStudyOptions read_mcs_scenario(const std::filesystem::path& path, McsStudyOpt
   });
 }
 
+const McsMethodResult* McsStudyResult::find(std::string_view name) const {
+  for (const auto& m : methods) {
+    if (m.name == name) return &m;
+  }
+  return nullptr;
+}
+
 McsStudyResult run_mcs_study(const McsStudyOptions& options, const StudyProgress& progress) {
   options.validate();
   McsStudyResult res;

@@ -9,6 +9,7 @@
 #include "fogcal/calib/gauge.hpp"
 #include "fogcal/calib/residual_noise.hpp"
 #include "fogcal/core/error.hpp"
+#include "fogcal/core/numbers.hpp"
 #include "fogcal/geo/earth.hpp"
 #include "fogcal/model/indicator.hpp"
 
@@ -16,7 +17,6 @@ namespace fogcal::calib {
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 /// A swarm answer whose chi^2 exceeds the least-squares one by more than this is worse than
 /// the noise allows (about the number of estimated combinations).
 constexpr double kChi2Margin = kNumObservable;

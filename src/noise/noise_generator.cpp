@@ -10,7 +10,7 @@ namespace fogcal::noise {
 
 namespace {
 
-constexpr std::size_t kBlock = 2048;
+constexpr std::size_t kChunk = 2048;
 // Stream indices of derive_seed(seed, .).
 constexpr std::uint64_t kWhiteStream = 0, kWalkStream = 1, kRampStream = 2, kLegacyGmStream = 3,
                         kFlickerStream0 = 16;
@@ -79,12 +79,12 @@ NoiseGenerator::NoiseGenerator(const NoiseTerms& terms, double dt_s, std::uint64
     }
   }
   white_std_ = std::sqrt(white_var);
-  buffer_.reserve(kBlock);
+  buffer_.reserve(kChunk);
 }
 
 void NoiseGenerator::refill() {
-  buffer_.resize(kBlock);
-  generate_chunk(buffer_.data(), kBlock);
+  buffer_.resize(kChunk);
+  generate_chunk(buffer_.data(), kChunk);
   pos_ = 0;
 }
 
@@ -96,7 +96,7 @@ void NoiseGenerator::fill(double* out, std::size_t n) {
   out += have;
   n -= have;
   while (n > 0) {
-    const std::size_t len = std::min(n, kBlock);
+    const std::size_t len = std::min(n, kChunk);
     generate_chunk(out, len);
     out += len;
     n -= len;

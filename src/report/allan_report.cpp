@@ -12,6 +12,7 @@
 #include <tbb/parallel_for.h>
 
 #include "fogcal/core/error.hpp"
+#include "fogcal/core/numbers.hpp"
 #include "fogcal/core/output_file.hpp"
 #include "fogcal/core/seed.hpp"
 #include "fogcal/noise/datasheet.hpp"
@@ -22,7 +23,6 @@ namespace {
 
 using nlohmann::ordered_json;
 using noise::NoiseTerm;
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr int kTerms = noise::kNumNoiseTerms;
 
 // --- Units -------------------------------------------------------------------------------

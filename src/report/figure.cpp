@@ -78,7 +78,7 @@ bool is_image_extension(const fs::path& p) {
   return p.extension() == ".png" || p.extension() == ".svg";
 }
 
-std::string number(double v) {
+std::string csv_number(double v) {
   return std::isfinite(v) ? fmt::format("{:.10g}", v) : std::string();
 }
 
@@ -156,7 +156,7 @@ std::string csv_text(const std::vector<const Figure*>& panels, bool prefix,
   for (std::size_t r = 0; r < rows; ++r) {
     for (std::size_t c = 0; c < cols.size(); ++c) {
       if (c) text += ",";
-      if (r < cols[c].values->size()) text += number((*cols[c].values)[r]);
+      if (r < cols[c].values->size()) text += csv_number((*cols[c].values)[r]);
     }
     text += "\n";
   }

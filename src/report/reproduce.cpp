@@ -31,13 +31,6 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-const calib::McsMethodResult* find_method(const calib::McsStudyResult& r, const std::string& m) {
-  for (const auto& x : r.methods) {
-    if (x.name == m) return &x;
-  }
-  return nullptr;
-}
-
 // The recalibrated sets (and the stale presets) from one fresh 24-position data set; each
 // set's covariance is its method's error covariance in the drifted-truth study.
 std::vector<NavigationSet> recalibrated_sets(const ReproduceResult& r, std::uint64_t seed) {
@@ -66,7 +59,7 @@ std::vector<NavigationSet> recalibrated_sets(const ReproduceResult& r, std::uint
     s.set.name = m.name;
     s.set.source = m.how;
     s.set.coefficients = {out.coefficients, std::nullopt};
-    if (const auto* mc = find_method(r.table3_drifted, m.method)) {
+    if (const auto* mc = r.table3_drifted.find(m.method)) {
       s.set.covariance = judge::error_covariance(mc->mc.estimates(), r.table3_drifted.truth);
       s.set.covariance_from = "monte carlo";
     }

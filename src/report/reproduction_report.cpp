@@ -34,13 +34,6 @@ constexpr const char* kDriftedSuffix = "_drifted";
 constexpr double kDaySeconds = 86400.0;
 constexpr double kRateTolerance = 0.01;  // the "< 1 %"
 
-const calib::McsMethodResult* find_method(const calib::McsStudyResult& r, std::string_view name) {
-  for (const auto& m : r.methods) {
-    if (m.name == name) return &m;
-  }
-  return nullptr;
-}
-
 // navigation.md's linear model: a polar-axis rate error of 1 deg/h moves a self-aligned static
 // run by R cos L per radian of Earth-axis rotation: this many nmi per 24 h.
 double polar_nmi_per_dph_per_day(double lat_rad) {
@@ -95,8 +88,8 @@ void section_summary(Document& doc, const ReproduceResult& r) {
   doc.heading(2, "Summary");
   std::vector<std::string> items;
   const calib::McsStudyResult& d = r.table3_drifted;
-  const auto* lm = find_method(d, "lm");
-  const auto* nafsa = find_method(d, "nafsa");
+  const auto* lm = d.find("lm");
+  const auto* nafsa = d.find("nafsa");
   if (lm != nullptr && nafsa != nullptr) {
     items.push_back(fmt::format(
         "**Least squares reaches the Cramér-Rao bound; the swarms do not.** With a drifted truth "
@@ -110,7 +103,7 @@ void section_summary(Document& doc, const ReproduceResult& r) {
         nafsa->mc.stats.rmse[wxo] / d.crlb.std_coefficients[wxo],
         nafsa->observable.rmse[6] / d.crlb.std_observable[6]));
   }
-  if (const auto* n = find_method(r.table3, "nafsa")) {
+  if (const auto* n = r.table3.find("nafsa")) {
     int held = 0;
     for (double f : n->mc.stats.at_bound_fraction) held += f > 0.5 ? 1 : 0;
     items.push_back(fmt::format(
@@ -173,8 +166,8 @@ void section_table3_paper(Document& doc, const ReproduceResult& r) {
       "The paper's MCS-NAFSA means and standard deviations over {} runs beside fogcal's NAFSA "
       "and LM in the paper's set-up (truth = preset), each coefficient in its own unit.",
       paper::kTable3Runs));
-  const auto* nafsa = find_method(t3, "nafsa");
-  const auto* lm = find_method(t3, "lm");
+  const auto* nafsa = t3.find("nafsa");
+  const auto* lm = t3.find("lm");
   Table t;
   t.header = {"coefficient",      "unit",           "preset = truth",
               "paper mean",       "paper std",      "fogcal NAFSA mean",
@@ -380,7 +373,7 @@ void section_differences(Document& doc, const ReproduceResult& r) {
   std::vector<std::string> items;
   const double k_paper_ppm = ppm_of(paper::kTable3Std[Kgx], r.preset[Kgx]);
   const double k_crlb_ppm = ppm_of(t3.crlb.std_coefficients[Kgx], t3.truth[Kgx]);
-  const auto* lm = find_method(t3, "lm");
+  const auto* lm = t3.find("lm");
   items.push_back(fmt::format(
       "**Scale-factor and bias precision from Earth rate alone.** The paper reports a K spread "
       "of {:.4g} bit·h/° ({:.0f} ppm) together with a bias spread of {:.4g} °/h. For its own "
@@ -391,7 +384,7 @@ void section_differences(Document& doc, const ReproduceResult& r) {
       t3.crlb.std_coefficients[Kgx], k_crlb_ppm, t3.crlb.std_coefficients[wxo], k_paper_ppm,
       k_crlb_ppm / k_paper_ppm,
       lm ? fmt::format(" (LM measures an RMSE of {:.3g} bit·h/°)", lm->mc.stats.rmse[Kgx]) : ""));
-  if (const auto* nafsa = find_method(t3, "nafsa")) {
+  if (const auto* nafsa = t3.find("nafsa")) {
     items.push_back(fmt::format(
         "**The swarms' answer is bounded by the search box, not by the data.** In the paper's "
         "set-up the box (preset ± Visual0) is centred on the truth because the preset equals the "

@@ -40,7 +40,7 @@ void StaticSimOptions::validate() const {
 namespace {
 
 // Random streams of one simulation, all derived from its seed.
-enum Stream : std::uint64_t { kJitter = 0, kAxisNoise = 10, kSpikes = 20 };
+enum StaticStream : std::uint64_t { kStaticJitter = 0, kStaticAxisNoise = 10, kStaticSpikes = 20 };
 
 }  // namespace
 
@@ -48,9 +48,9 @@ StaticSimResult simulate_static(const StaticSimOptions& o) {
   o.validate();
   const std::vector<Attitude> atts = o.attitudes.empty() ? cube_attitudes_24() : o.attitudes;
   const GyroNoiseOptions& nz = o.noise;
-  Rng rng(derive_seed(o.seed, kJitter));
+  Rng rng(derive_seed(o.seed, kStaticJitter));
   std::normal_distribution<double> n01(0.0, 1.0);
-  Rng spike_rng(derive_seed(o.seed, kSpikes));
+  Rng spike_rng(derive_seed(o.seed, kStaticSpikes));
   std::uniform_real_distribution<double> u01(0.0, 1.0);
 
   const auto m = static_cast<Eigen::Index>(atts.size());
@@ -82,7 +82,8 @@ StaticSimResult simulate_static(const StaticSimOptions& o) {
       const noise::NoiseTerms& t = nz.axes[static_cast<std::size_t>(a)];
       if (t.is_zero()) continue;
       const noise::DwellMeanSampler sampler(noise::dwell_mean_covariance(t, intervals, nz.flicker));
-      noise::NormalSampler normal(derive_seed(o.seed, kAxisNoise + static_cast<std::uint64_t>(a)));
+      noise::NormalSampler normal(
+          derive_seed(o.seed, kStaticAxisNoise + static_cast<std::uint64_t>(a)));
       noise.row(a) = sampler.draw(normal).transpose();
     }
     for (Eigen::Index k = 0; k < m; ++k) {
@@ -98,7 +99,8 @@ StaticSimResult simulate_static(const StaticSimOptions& o) {
   std::vector<noise::NoiseGenerator> gen;
   for (int a = 0; a < 3; ++a) {
     gen.emplace_back(nz.axes[static_cast<std::size_t>(a)], dt,
-                     derive_seed(o.seed, kAxisNoise + static_cast<std::uint64_t>(a)), nz.flicker);
+                     derive_seed(o.seed, kStaticAxisNoise + static_cast<std::uint64_t>(a)),
+                     nz.flicker);
   }
   const auto per_pos = static_cast<std::size_t>(std::llround(o.dwell_s * o.rate_hz));
   const auto per_move = static_cast<std::size_t>(std::llround(o.transition_s * o.rate_hz));

@@ -4,16 +4,13 @@
 #include <cstdlib>
 #include <string>
 
+#include "../test_env.hpp"
 #include "fogcal/model/coefficients.hpp"
 #include "fogcal/sim/static_simulator.hpp"
 
 namespace fogcal::testing {
 
 /// True under ASan/UBSan builds (FOGCAL_SANITIZED=1): shrink run counts.
-inline bool sanitized() {
-  const char* s = std::getenv("FOGCAL_SANITIZED");
-  return s != nullptr && std::string(s) == "1";
-}
 
 /// Noise-free 24-position data of the paper's preset.
 inline StaticPositions noise_free_positions(

@@ -24,6 +24,7 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 using testing::cli_scratch;
+using testing::read_json;
 using testing::run_cli;
 using testing::slurp;
 
@@ -73,11 +74,6 @@ RawImuLog simulated_log(std::size_t n, std::uint64_t seed, double tilt_dph = 0.0
     }
   }
   return log;
-}
-
-json read_json(const fs::path& p) {
-  std::ifstream in(p);
-  return json::parse(in);
 }
 
 int error_lines(const std::string& out) {

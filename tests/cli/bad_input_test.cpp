@@ -23,12 +23,9 @@ namespace fs = std::filesystem;
 using testing::cli_scratch;
 using testing::run_cli;
 using testing::slurp;
+using testing::spit;
 
 constexpr int kUsage = 2, kInput = 4, kOption = 5;
-
-void spit(const fs::path& p, const std::string& text) {
-  std::ofstream(p, std::ios::binary | std::ios::trunc) << text;
-}
 
 bool contains(const std::string& s, const std::string& part) {
   return s.find(part) != std::string::npos;

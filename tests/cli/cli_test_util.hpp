@@ -11,6 +11,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <nlohmann/json.hpp>
+
 namespace fogcal::testing {
 
 struct CliRun {
@@ -43,6 +45,24 @@ inline std::filesystem::path cli_scratch(const std::string& name) {
 inline std::string slurp(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);
   return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+/// True when file `p` is a complete PNG image (signature and IEND chunk).
+inline bool is_png(const std::filesystem::path& p) {
+  const std::string s = slurp(p);
+  return s.size() > 100 && s.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0 &&
+         s.find("IEND") != std::string::npos;
+}
+
+/// Replaces the file's content by `text` (binary).
+inline void spit(const std::filesystem::path& p, const std::string& text) {
+  std::ofstream(p, std::ios::binary | std::ios::trunc) << text;
+}
+
+/// The JSON document in file `p`.
+inline nlohmann::json read_json(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  return nlohmann::json::parse(in);
 }
 
 }  // namespace fogcal::testing

@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "../test_env.hpp"
 #include "cli_test_util.hpp"
 
 namespace fogcal {
@@ -21,21 +22,11 @@ namespace {
 namespace fs = std::filesystem;
 using testing::cli_scratch;
 using testing::run_cli;
+using testing::is_png;
+using testing::slurp;
+using testing::spit;
 
-bool sanitized() {
-  const char* v = std::getenv("FOGCAL_SANITIZED");
-  return v != nullptr && std::string(v) == "1";
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
-void spit(const fs::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary | std::ios::trunc);
-  out << text;
-}
+using testing::sanitized;
 
 std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> v;
@@ -51,10 +42,6 @@ std::string join_lines(const std::vector<std::string>& v) {
   return s;
 }
 
-bool is_png(const fs::path& p) {
-  const std::string s = slurp(p);
-  return s.size() > 100 && s.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0;
-}
 
 // The paper's coefficients as the triad's "now" set, optionally with a bias offset (deg/h) on
 // all three axes.

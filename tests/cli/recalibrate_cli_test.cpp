@@ -10,12 +10,8 @@ namespace fogcal {
 namespace {
 
 using testing::cli_scratch;
+using testing::read_json;
 using testing::run_cli;
-
-nlohmann::json read_json(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  return nlohmann::json::parse(in);
-}
 
 // A coefficients file: the paper's preset with every K multiplied by `k_scale` (data in other
 // units) and Kgz by `kgz_factor` besides.

@@ -15,13 +15,9 @@ namespace {
 
 using testing::cli_scratch;
 using testing::run_cli;
+using testing::is_png;
 using testing::slurp;
 
-bool is_png(const std::filesystem::path& p) {
-  const std::string s = slurp(p);
-  return s.size() > 100 && s.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0 &&
-         s.find("IEND") != std::string::npos;
-}
 
 // Markdown tables: every row of a table has the header's column count.
 int count_valid_tables(const std::string& md) {

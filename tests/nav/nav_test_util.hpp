@@ -7,15 +7,13 @@
 
 #include <Eigen/Core>
 
+#include "../test_env.hpp"
 #include "fogcal/geo/earth.hpp"
 
 namespace fogcal::nav::test {
 
 /// True under FOGCAL_SANITIZED=1 (ASan/UBSan runs are 5-10x slower: shorten long runs).
-inline bool sanitized() {
-  const char* v = std::getenv("FOGCAL_SANITIZED");
-  return v != nullptr && std::strcmp(v, "1") == 0;
-}
+using fogcal::testing::sanitized;
 
 /// Linear static error model: phi (3), dvE, dvN, dlat, dlon (rad). Returns the North and East
 /// errors a*dlat, a*dlon*cos L after t_s with a constant gyro error eps_n (rad/s, ENU) and

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../test_env.hpp"
 #include "fogcal/core/error.hpp"
 #include "fogcal/core/seed.hpp"
 #include "fogcal/noise/noise_generator.hpp"
@@ -14,10 +15,7 @@
 namespace fogcal::noise {
 namespace {
 
-bool sanitized() {
-  const char* v = std::getenv("FOGCAL_SANITIZED");
-  return v != nullptr && std::string(v) == "1";
-}
+using fogcal::testing::sanitized;
 
 struct Scenario {
   const char* name;

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../test_env.hpp"
 #include "fogcal/core/error.hpp"
 #include "fogcal/core/seed.hpp"
 #include "fogcal/noise/allan.hpp"
@@ -15,10 +16,7 @@
 namespace fogcal::noise {
 namespace {
 
-bool sanitized() {
-  const char* v = std::getenv("FOGCAL_SANITIZED");
-  return v != nullptr && std::string(v) == "1";
-}
+using fogcal::testing::sanitized;
 
 double interval_mean(const std::vector<double>& y, double dt, const Interval& iv) {
   const auto a = static_cast<std::size_t>(std::llround(iv.start_s / dt));

@@ -16,7 +16,7 @@ namespace {
 
 using nlohmann::json;
 
-std::string error_of(const json& j) {
+std::string report_error_of(const json& j) {
   try {
     noise_model_from_json(j, "A.json");
   } catch (const InputError& e) {
@@ -67,20 +67,20 @@ TEST(NoiseModelInReport, EmbeddedModelRoundTripsThroughAFile) {
 TEST(NoiseModelInReport, ErrorsNameTheMemberAndAReportWithoutAModelIsRefused) {
   json report = {{"axes", json::object()}, {"noise_model", to_json(example())}};
   report["noise_model"]["gyro"]["gx"]["arw_deg_rth"] = -1.0;
-  std::string e = error_of(report);
+  std::string e = report_error_of(report);
   EXPECT_NE(e.find("A.json (noise_model)"), std::string::npos) << e;
   EXPECT_NE(e.find("gyro.gx.arw_deg_rth"), std::string::npos) << e;
   // The report states why it has no model; the reader says so.
   const json partial = {{"axes", {{"gz", json::object()}}},
                         {"noise_model_note", "no noise_model: only some gyro axes were analysed"}};
-  e = error_of(partial);
+  e = report_error_of(partial);
   EXPECT_NE(e.find("an Allan report without a noise model"), std::string::npos) << e;
   EXPECT_NE(e.find("only some gyro axes"), std::string::npos) << e;
   // A plain model file is unchanged; a stray key in it is still an error.
-  EXPECT_EQ(error_of(to_json(example())), "");
+  EXPECT_EQ(report_error_of(to_json(example())), "");
   json stray = to_json(example());
   stray["axes"] = json::object();
-  EXPECT_NE(error_of(stray).find("unknown key 'axes'"), std::string::npos) << error_of(stray);
+  EXPECT_NE(report_error_of(stray).find("unknown key 'axes'"), std::string::npos) << report_error_of(stray);
 }
 
 }  // namespace

@@ -6,16 +6,14 @@
 
 #include <gtest/gtest.h>
 
+#include "../test_env.hpp"
 #include "fogcal/core/error.hpp"
 #include "fogcal/optim/problem.hpp"
 
 namespace fogcal::optim::test {
 
 /// FOGCAL_SANITIZED=1 (ASan/UBSan builds, 5-10x slower): shrink the sizes.
-inline bool sanitized() {
-  const char* v = std::getenv("FOGCAL_SANITIZED");
-  return v != nullptr && std::string(v) == "1";
-}
+using fogcal::testing::sanitized;
 
 /// Runs f and checks it throws OptionError whose message names `field`.
 template <typename F>

@@ -20,6 +20,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json_fwd.hpp>
@@ -110,6 +111,8 @@ struct McsStudyResult {
   ObservabilityReport observability;
   std::vector<McsMethodResult> methods;
   std::vector<ConvergenceTrace> traces;
+  /// The result of method `name`, or nullptr when it was not run.
+  const McsMethodResult* find(std::string_view name) const;
 };
 
 /// Progress: method name, runs done, runs total.
