@@ -21,8 +21,8 @@ namespace {
 
 namespace fs = std::filesystem;
 using testing::cli_scratch;
-using testing::run_cli;
 using testing::is_png;
+using testing::run_cli;
 using testing::slurp;
 using testing::spit;
 
@@ -41,7 +41,6 @@ std::string join_lines(const std::vector<std::string>& v) {
   for (const auto& l : v) s += l + "\n";
   return s;
 }
-
 
 // The paper's coefficients as the triad's "now" set, optionally with a bias offset (deg/h) on
 // all three axes.

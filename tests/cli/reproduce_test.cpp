@@ -14,10 +14,9 @@ namespace fogcal {
 namespace {
 
 using testing::cli_scratch;
-using testing::run_cli;
 using testing::is_png;
+using testing::run_cli;
 using testing::slurp;
-
 
 // Markdown tables: every row of a table has the header's column count.
 int count_valid_tables(const std::string& md) {

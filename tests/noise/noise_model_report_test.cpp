@@ -80,7 +80,8 @@ TEST(NoiseModelInReport, ErrorsNameTheMemberAndAReportWithoutAModelIsRefused) {
   EXPECT_EQ(report_error_of(to_json(example())), "");
   json stray = to_json(example());
   stray["axes"] = json::object();
-  EXPECT_NE(report_error_of(stray).find("unknown key 'axes'"), std::string::npos) << report_error_of(stray);
+  EXPECT_NE(report_error_of(stray).find("unknown key 'axes'"), std::string::npos)
+      << report_error_of(stray);
 }
 
 }  // namespace
