@@ -26,7 +26,10 @@ if(FOGCAL_UNITY)
   set(CMAKE_UNITY_BUILD_BATCH_SIZE ${FOGCAL_UNITY_BATCH})
 endif()
 # libFuzzer harnesses (fuzz/): Clang only; every fogcal target is instrumented for coverage and
-# built with AddressSanitizer + UndefinedBehaviorSanitizer (preset `fuzz`, `make fuzz`).
+# built with AddressSanitizer + UndefinedBehaviorSanitizer (preset `fuzz`, `make fuzz`). The
+# sanitized test suite has its own GCC tree (preset `asan`): under Clang's coverage
+# instrumentation the suite ran 3.3 times longer (20.8 against 6.4 min), more than the separate
+# fuzz build costs (4.5 min).
 option(FOGCAL_FUZZ "Build the libFuzzer harnesses of fuzz/ (Clang)" OFF)
 if(FOGCAL_FUZZ AND NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "FOGCAL_FUZZ needs Clang (libFuzzer): configure with the `fuzz` preset")
@@ -68,7 +71,8 @@ target_compile_options(fogcal_warnings INTERFACE -Wall -Wextra -Wpedantic -Wno-d
 if(FOGCAL_SANITIZE)
   # GCC 12 reports false maybe-uninitialized warnings in instrumented standard-library code.
   target_compile_options(fogcal_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
-                         -fno-sanitize-recover=undefined -Wno-maybe-uninitialized)
+                         -fno-sanitize-recover=undefined
+                         $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   target_link_options(fogcal_warnings INTERFACE -fsanitize=address,undefined)
   # Under ASan Eigen stops assuming malloc is 16-byte aligned and over-allocates its own
   # buffers; libpagmo (a Debian binary, not sanitized) frees Eigen objects built the normal way.

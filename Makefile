@@ -37,20 +37,22 @@ test-asan: deps
 test: test-release test-asan example fuzz-smoke
 
 # libFuzzer harnesses (fuzz/, preset `fuzz`: Clang, ASan + UBSan): only the library modules the
-# harnesses link and the harnesses are built. `make fuzz` runs each for FUZZ_S seconds on a copy
-# of its seed corpus; `make fuzz-smoke` (part of `make test`) for 10 s. Any finding fails.
+# harnesses link and the harnesses are built. `make fuzz` runs each for FUZZ_S seconds
+# (FUZZ_PARALLEL at once) on a copy of its seed corpus; `make fuzz-smoke` (part of `make test`)
+# for 10 s, one per core, after the run.sh self-test. Any finding fails.
 FUZZ_S ?= 300
 FUZZ_JOBS ?= $(JOBS)
+FUZZ_PARALLEL ?= 1
 fuzz-build: deps
 	cmake --preset fuzz > /dev/null
 	cmake --build --preset fuzz -j $(FUZZ_JOBS)
 
 fuzz: fuzz-build
-	fuzz/run.sh $(FUZZ_S) build-fuzz
+	FUZZ_PARALLEL=$(FUZZ_PARALLEL) fuzz/run.sh $(FUZZ_S) build-fuzz
 
 fuzz-smoke: fuzz-build
 	fuzz/selftest/run_test.sh build-fuzz
-	fuzz/run.sh 10 build-fuzz
+	FUZZ_PARALLEL=$(JOBS) fuzz/run.sh 10 build-fuzz
 
 # Proves the exported package: install into a scratch prefix, build examples/consumer against it.
 example: build

@@ -24,23 +24,34 @@ max_len() {
 }
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:allocator_may_return_null=0}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
-failed=()
-summary=()
-for name in "${names[@]}"; do
-  bin=$build/bin/fuzz_$name
-  [ -x "$bin" ] || { echo "fuzz: $bin missing (build the fuzz preset)"; failed+=("$name"); continue; }
-  work=$build/fuzz-work/$name
+# FUZZ_PARALLEL harnesses run at once (default 1; `make fuzz-smoke` uses one per core).
+parallel=${FUZZ_PARALLEL:-1}
+run_one() {  # name -> $work/rc, $work/last.log
+  local name=$1 bin=$build/bin/fuzz_$1 work=$build/fuzz-work/$1
   mkdir -p "$work/corpus"
+  rm -f "$work/rc"
+  [ -x "$bin" ] || { echo "fuzz: $bin missing (make fuzz-build)"; echo 127 > "$work/rc"; return; }
   cp -n "$src/corpus/$name"/* "$work/corpus/" 2>/dev/null
-  log=$work/last.log
   echo "fuzz: $name for ${seconds}s"
   nice "$bin" "$work/corpus" -dict="$src/dict/$name.dict" -max_len="$(max_len "$name")" \
     -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 -print_final_stats=1 \
-    -artifact_prefix="$work/" > "$log" 2>&1
-  rc=$?
-  execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
-  summary+=("$(printf '%-14s %10s executions  exit %d' "$name" "${execs:-?}" "$rc")")
-  if [ $rc -ne 0 ]; then
+    -artifact_prefix="$work/" > "$work/last.log" 2>&1
+  echo $? > "$work/rc"
+}
+for name in "${names[@]}"; do
+  while [ "$(jobs -rp | wc -l)" -ge "$parallel" ]; do wait -n; done
+  run_one "$name" &
+done
+wait
+failed=()
+summary=()
+for name in "${names[@]}"; do
+  work=$build/fuzz-work/$name
+  log=$work/last.log
+  rc=$(cat "$work/rc" 2>/dev/null || echo 127)
+  execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" 2>/dev/null | tail -1)
+  summary+=("$(printf '%-16s %10s executions  exit %d' "$name" "${execs:-?}" "$rc")")
+  if [ "$rc" -ne 0 ]; then
     failed+=("$name")
     echo "fuzz: $name FOUND something (exit $rc), log $log:"
     grep -E "ERROR|SUMMARY|runtime error|terminate|what\(\)|Test unit written" "$log" | head -20

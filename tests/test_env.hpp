@@ -14,3 +14,12 @@ inline bool sanitized() {
 }
 
 }  // namespace fogcal::testing
+
+/// First statement of a test that only runs in the Release build: a statistical study or a
+/// determinism check over long logs, whose code paths smaller tests take under the sanitizers.
+/// Skipped (and said so) under FOGCAL_SANITIZED=1.
+#define FOGCAL_RELEASE_ONLY(why)                                      \
+  if (::fogcal::testing::sanitized())                                 \
+  GTEST_SKIP() << "Release only (" why                                \
+                  "): its code paths run in smaller tests under the " \
+                  "sanitizers"

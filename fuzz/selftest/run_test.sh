@@ -1,31 +1,33 @@
 #!/usr/bin/env bash
-# Self-test of fuzz/run.sh: on the planted harness (fuzz_selftest_planted) a seed corpus holding
-# the planted input must make run.sh exit non-zero and say FOUND, and a corpus without it (the
-# harness then only meets fogcal::InputError, the accepted outcome) must pass.
+# Self-test of fuzz/run.sh: with the planted input (fuzz/selftest/planted_fuzz.cpp) in the seed
+# corpus of the planted harness, run.sh must exit non-zero, say FOUND and leave the reproducer
+# (crash-*) in the harness's work folder. (From a seed without the word, libFuzzer finds it by
+# itself in a few thousand executions, so no corpus of this harness is "clean"; the real
+# harnesses' smoke run shows that run.sh passes when nothing is found.)
 # Usage: fuzz/selftest/run_test.sh [BUILD_DIR]
 set -u
 build=${1:-build-fuzz}
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(mktemp -d)
 trap 'rm -rf "$root"' EXIT
-mkdir -p "$root/corpus/selftest_planted" "$root/dict"
-: > "$root/dict/selftest_planted.dict"
-printf 'just text\n' > "$root/corpus/selftest_planted/benign"
+name=selftest_planted
+work=$build/fuzz-work/$name
+mkdir -p "$root/corpus/$name" "$root/dict"
+printf '"text"\n' > "$root/dict/$name.dict"
+printf 'xx PLANTED xx\n' > "$root/corpus/$name/planted"
+rm -rf "$work"
 ok=1
-rm -rf "$build/fuzz-work/selftest_planted"
-FUZZ_ROOT=$root "$here/../run.sh" 2 "$build" selftest_planted > "$root/clean.log" 2>&1 ||
-  { echo "selftest: run.sh failed on a harness without findings:"; cat "$root/clean.log"; ok=0; }
-printf 'xx PLANTED xx\n' > "$root/corpus/selftest_planted/planted"
-rm -rf "$build/fuzz-work/selftest_planted"
-if FUZZ_ROOT=$root "$here/../run.sh" 2 "$build" selftest_planted > "$root/found.log" 2>&1; then
+if FUZZ_ROOT=$root "$here/../run.sh" 5 "$build" "$name" > "$root/out.log" 2>&1; then
   echo "selftest: run.sh passed a harness whose corpus holds a crashing input:"
-  cat "$root/found.log"
   ok=0
-elif ! grep -q "FOUND" "$root/found.log"; then
+elif ! grep -q "FOUND" "$root/out.log"; then
   echo "selftest: run.sh failed without reporting the finding:"
-  cat "$root/found.log"
+  ok=0
+elif ! ls "$work"/crash-* > /dev/null 2>&1; then
+  echo "selftest: run.sh reported the finding but no reproducer was written:"
   ok=0
 fi
-rm -rf "$build/fuzz-work/selftest_planted"
-[ $ok = 1 ] && echo "selftest: run.sh reports a planted finding and passes a clean harness"
+[ $ok = 1 ] || cat "$root/out.log"
+rm -rf "$work"
+[ $ok = 1 ] && echo "selftest: run.sh reports a planted finding with its reproducer"
 [ $ok = 1 ]

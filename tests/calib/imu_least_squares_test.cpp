@@ -9,6 +9,7 @@
 
 #include "imu_test_util.hpp"
 
+#include "../test_env.hpp"
 #include "calib_test_util.hpp"
 #include "fogcal/calib/least_squares.hpp"
 #include "fogcal/core/error.hpp"
@@ -258,6 +259,7 @@ TEST(ImuLeastSquares, LadderRungsShareOneParameterSet) {
 }
 
 TEST(ImuLeastSquares, MonteCarloStdAttainsTheFullModelBound) {
+  FOGCAL_RELEASE_ONLY("a Monte Carlo spread against the bound");
   // Means-mode experiments (exact joint dwell-mean noise, sampled transitions): the spread of
   // the estimates over independent realisations against the Cramér-Rao bound at the truth.
   const int runs = testing::sanitized() ? 12 : 120;
@@ -300,6 +302,7 @@ TEST(ImuLeastSquares, MonteCarloStdAttainsTheFullModelBound) {
 }
 
 TEST(ImuLeastSquares, MonteCarloFromShortSampledLogs) {
+  FOGCAL_RELEASE_ONLY("a Monte Carlo spread over 24 sampled logs");
   // The whole path on raw samples (the dwell detector, robust means, transition windows) of 24
   // short logs (24 dwells of 40 s at 50 Hz, independent noise, the same schedule): per group of
   // coefficients, the pooled ratio sqrt(mean(sd^2 / bound^2)) is within 30 % of 1, the bound

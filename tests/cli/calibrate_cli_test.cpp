@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "../test_env.hpp"
 #include "cli_test_util.hpp"
 #include "fogcal/io/psins_imu.hpp"
 #include "fogcal/io/samples_csv.hpp"
@@ -128,6 +129,8 @@ TEST(CalibrateCli, SamplesCsvRecoversBothTriadsWithinTheirStd) {
 }
 
 TEST(CalibrateCli, PsinsTextAndBinaryLogsGiveTheSameCalibration) {
+  FOGCAL_RELEASE_ONLY(
+      "four formats of one 2-h log calibrated; the readers are fuzzed under the sanitizers");
   const Logs& L = Logs::get();
   const nlohmann::json b64 = calibrate_json(L.bin64, "--format psins-bin64");
   const nlohmann::json b32 = calibrate_json(L.bin32, "--format psins-bin32");

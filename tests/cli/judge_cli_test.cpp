@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "../test_env.hpp"
 #include "cli_test_util.hpp"
 #include "fogcal/model/coefficients.hpp"
 
@@ -63,7 +64,8 @@ TEST_F(CliJudge, VerdictJsonFigureAndDeterminism) {
   EXPECT_NE(slurp(path("v.svg")).find("<svg"), std::string::npos);
   EXPECT_FALSE(fs::exists(path("v.svg.png")));
 
-  // The same seed on one thread: the same numbers.
+  // The same seed on one thread: the same numbers (a determinism check: Release only).
+  if (testing::sanitized()) return;
   const auto one = run_cli(args() + " --threads 1 --quiet --json " + path("v1.json"));
   ASSERT_EQ(one.exit_code, 0) << one.output;
   const nlohmann::json k = nlohmann::json::parse(slurp(path("v1.json")));

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../test_env.hpp"
 #include "fogcal/core/error.hpp"
 #include "judge_test_util.hpp"
 
@@ -39,6 +40,7 @@ TEST(JudgeDistribution, MeanStdAndQuantiles) {
 }
 
 TEST(Judge, SameSeedSameVerdictWithOneOrTwoThreads) {
+  FOGCAL_RELEASE_ONLY("determinism of two whole judgements");
   const std::vector<CoefficientSet> sets = {biased_set("small", 0.002), biased_set("big", 0.05)};
   const JudgeResult one = judge(short_bench(4, 1), sets);
   const JudgeResult two = judge(short_bench(4, 2), sets);

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "../test_env.hpp"
 #include "fogcal/core/error.hpp"
 #include "fogcal/geo/earth.hpp"
 #include "fogcal/geo/units.hpp"
@@ -57,8 +58,10 @@ TEST(Trajectory, JsonSegmentsAreParsedAndChecked) {
 }
 
 TEST(Simulation, PerfectIncrementsReproduceTheTruth) {
-  // The whole lake run (turns, accelerations, sway) from the true initial state.
-  const TrajectorySpec spec = trajectory_preset("lake");
+  // The whole lake run (turns, accelerations, sway) from the true initial state; under the
+  // sanitizers its first 38 min (mooring, 6 m/s, a turn).
+  TrajectorySpec spec = trajectory_preset("lake");
+  if (test::sanitized()) spec.segments.resize(6);
   TrajectoryLog truth;
   const ImuLog log = simulate_ideal_increments(spec, &truth, 1.0);
   NavigateOptions o;
@@ -76,6 +79,7 @@ TEST(Simulation, PerfectIncrementsReproduceTheTruth) {
 }
 
 TEST(Simulation, SameSeedSameLogOtherSeedOtherLog) {
+  FOGCAL_RELEASE_ONLY("determinism over three 11-min simulations");
   TrajectorySpec spec = trajectory_preset("lake");
   spec.segments.resize(2);
   ImuSimOptions o;
@@ -156,6 +160,7 @@ TEST(SimulateThenNavigate, StaticTrueVersusWrongCoefficients) {
 }
 
 TEST(SimulateThenNavigate, LakeRunAtTheNoiseLevelWithTheTrueCoefficients) {
+  FOGCAL_RELEASE_ONLY("a 38-min to 2-h lake run navigated six times");
   TrajectorySpec spec = trajectory_preset("lake");
   // Under the sanitizers: the first 38 min (mooring, 6 m/s, a turn).
   if (test::sanitized()) spec.segments.resize(6);
