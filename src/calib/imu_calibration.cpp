@@ -12,12 +12,11 @@
 #include "fogcal/geo/earth.hpp"
 #include "fogcal/geo/units.hpp"
 
+#include "calib/detail/fit_check.hpp"
 namespace fogcal::calib {
 
 namespace {
 
-constexpr double kReducedChi2Low = 0.2;
-constexpr double kReducedChi2High = 5.0;
 constexpr double kOutlierSigma = 5.0;
 
 nlohmann::ordered_json num(double v) {
@@ -344,14 +343,11 @@ ImuCalibrationReport calibrate_imu(const ImuDwellData& data, const ImuCalibratio
 
   // The answer's checks.
   r.termination = Termination::converged;
-  const double red = r.solution.reduced_chi2;
-  if (red < kReducedChi2Low || red > kReducedChi2High) {
+  if (auto w = detail::poor_fit_warning(r.solution.reduced_chi2,
+                                        "give the sensors' noise: --noise N.json from `fogcal "
+                                        "allan`, or the datasheet flags")) {
     r.termination = Termination::poor_fit;
-    r.warnings.push_back(fmt::format(
-        "the noise model does not describe the scatter of the data: reduced chi2 = {:.3g} "
-        "(expected ~1); the standard deviations and the bounds are off by about x{:.2g} (give "
-        "the sensors' noise: --noise N.json from `fogcal allan`, or the datasheet flags)",
-        red, std::sqrt(red)));
+    r.warnings.push_back(std::move(*w));
   }
   if (!r.solution.converged) {
     r.termination = Termination::not_converged;

@@ -13,6 +13,7 @@
 #include "fogcal/geo/earth.hpp"
 #include "fogcal/model/indicator.hpp"
 
+#include "calib/detail/fit_check.hpp"
 namespace fogcal::calib {
 
 namespace {
@@ -20,9 +21,6 @@ namespace {
 /// A swarm answer whose chi^2 exceeds the least-squares one by more than this is worse than
 /// the noise allows (about the number of estimated combinations).
 constexpr double kChi2Margin = kNumObservable;
-/// Reduced chi^2 outside this range: the noise model does not describe the scatter.
-constexpr double kReducedChi2Low = 0.2;
-constexpr double kReducedChi2High = 5.0;
 
 double mean_norm(const StaticPositions& p) {
   return p.N.rowwise().norm().mean();
@@ -246,15 +244,11 @@ RecalibrationReport recalibrate(const StaticData& data, const RecalibrationOptio
       rep.chi2 = gls_chi2(pos, rep.estimate, rn.cholesky);
       if (out.lm) {
         rep.chi2_lm = rep.chi2;
-        const double red = out.lm->reduced_chi2;
-        if (red < kReducedChi2Low || red > kReducedChi2High) {
+        if (auto w = detail::poor_fit_warning(out.lm->reduced_chi2,
+                                              "give the sensor's noise: --noise N.json from "
+                                              "`fogcal allan`, or --arw / --bias-instability")) {
           ends.push_back(Termination::poor_fit);
-          rep.warnings.push_back(fmt::format(
-              "the noise model does not describe the scatter of the data: reduced chi2 = {:.3g} "
-              "(expected ~1); the standard deviations and the bound are off by about x{:.2g} "
-              "(give the sensor's noise: --noise N.json from `fogcal allan`, or --arw / "
-              "--bias-instability)",
-              red, std::sqrt(red)));
+          rep.warnings.push_back(std::move(*w));
         }
       } else if (options.compare_with_lm && out.searched_box) {
         LeastSquaresOptions lo = settings.lm;

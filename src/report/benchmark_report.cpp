@@ -1,4 +1,5 @@
 #include "fogcal/report/benchmark_report.hpp"
+#include "fogcal/core/json_file.hpp"
 
 #include <cmath>
 #include <iterator>
@@ -9,15 +10,7 @@
 
 namespace fogcal::report {
 
-namespace {
-
-/// JSON number, or null when not finite (JSON has no infinity).
-nlohmann::ordered_json number(double v) {
-  if (!std::isfinite(v)) return nullptr;
-  return v;
-}
-
-}  // namespace
+namespace {}  // namespace
 
 nlohmann::ordered_json benchmark_json(const optim::BenchmarkStudyResult& r) {
   nlohmann::ordered_json j;
@@ -39,18 +32,18 @@ nlohmann::ordered_json benchmark_json(const optim::BenchmarkStudyResult& r) {
     for (std::size_t k = 0; k < m.milestone_evaluations.size(); ++k) {
       ms.push_back({{"fraction", r.milestone_fractions[k]},
                     {"evaluations", m.milestone_evaluations[k]},
-                    {"median", number(m.median_error[k])},
-                    {"q1", number(m.q1_error[k])},
-                    {"q3", number(m.q3_error[k])}});
+                    {"median", finite_or_null(m.median_error[k])},
+                    {"q1", finite_or_null(m.q1_error[k])},
+                    {"q3", finite_or_null(m.q3_error[k])}});
     }
     jm["milestones"] = ms;
-    jm["final_mean"] = number(m.final_mean);
-    jm["final_std"] = number(m.final_std);
+    jm["final_mean"] = finite_or_null(m.final_mean);
+    jm["final_std"] = finite_or_null(m.final_std);
     jm["success_rate"] = m.success_rate;
-    jm["expected_evaluations_to_target"] = number(m.expected_evaluations_to_target);
+    jm["expected_evaluations_to_target"] = finite_or_null(m.expected_evaluations_to_target);
     jm["mean_seconds"] = m.mean_seconds;
     auto errors = nlohmann::ordered_json::array();
-    for (double e : m.final_errors) errors.push_back(number(e));
+    for (double e : m.final_errors) errors.push_back(finite_or_null(e));
     jm["final_errors"] = errors;
     methods.push_back(jm);
   }

@@ -6,15 +6,12 @@
 #include <fmt/format.h>
 
 #include "fogcal/calib/imu_calibration.hpp"
+#include "fogcal/core/json_file.hpp"
 #include "fogcal/sim/rotation_simulator.hpp"
 
 namespace fogcal::report {
 
 namespace {
-
-nlohmann::ordered_json number(double v) {
-  return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
-}
 
 // Value, std of coefficient `i` (< 12 gyro canonical, else 12 + accelerometer index).
 double value_of(const ImuCoefficients& c, int i) {
@@ -79,10 +76,10 @@ FullImuSection full_imu_section(std::uint64_t seed, bool quick) {
     rows.push_back({{"coefficient", name_of(i)},
                     {"unit", std::string(calib::display_unit(i))},
                     {"truth", t},
-                    {"norm_error", number(held_norm ? std::nan("") : shown(en))},
-                    {"norm_std", number(shown(sn))},
-                    {"full_error", number(shown(ef))},
-                    {"full_std", number(shown(sf))}});
+                    {"norm_error", finite_or_null(held_norm ? std::nan("") : shown(en))},
+                    {"norm_std", finite_or_null(shown(sn))},
+                    {"full_error", finite_or_null(shown(ef))},
+                    {"full_std", finite_or_null(shown(sf))}});
   }
   auto worst = [&](const calib::CoefficientSpread& sp, int from, int to) {
     double w = 0.0;

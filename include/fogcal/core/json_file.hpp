@@ -3,6 +3,7 @@
 /// Only fogcal's own error types leave these functions (nlohmann's exceptions are translated).
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -11,6 +12,11 @@
 #include <nlohmann/json.hpp>
 
 namespace fogcal {
+
+/// Writing: `v`, or null when it is not finite (JSON has no NaN or infinity).
+inline nlohmann::ordered_json finite_or_null(double v) {
+  return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
+}
 
 /// Parses `path` as JSON; InputError "file: not valid JSON (...)" (also for numbers beyond the
 /// double range, e.g. 1e400) or "no such file".
