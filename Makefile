@@ -8,8 +8,8 @@ DEB_PACKAGES := cmake ninja-build ccache g++ make clang-format libeigen3-dev lib
   libpagmo-dev libcli11-dev nlohmann-json3-dev libfmt-dev libtbb-dev libgtest-dev libgmock-dev \
   libbenchmark-dev gnuplot-nox chromium clang libclang-rt-14-dev
 
-.PHONY: deps build test test-release test-asan demo bench format format-check install clean example \
-  fuzz fuzz-build fuzz-smoke
+.PHONY: deps build test test-all test-sanitized test-release test-asan demo bench format format-check install clean example \
+  fuzz fuzz-build fuzz-smoke fuzz-smoke-run
 
 deps:
 	@missing=""; for p in $(DEB_PACKAGES); do \
@@ -34,10 +34,19 @@ test-asan: deps
 	cmake --build --preset asan -j $(JOBS)
 	ctest --preset asan -j $(JOBS)
 
-test: test-release test-asan example fuzz-smoke
+# `make test` (CI): the Release suite, the installed package, and the Clang sanitizer tree -- the
+# reader modules' tests under ASan + UBSan and every fuzz harness for 10 s. The whole suite under
+# ASan + UBSan (GCC, a second full build) is `make test-asan`; `make test-all` is both.
+test: test-release example test-sanitized
+
+test-all: test test-asan
+
+test-sanitized: fuzz-build
+	ctest --preset fuzz -j $(JOBS)
+	$(MAKE) --no-print-directory fuzz-smoke-run
 
 # libFuzzer harnesses (fuzz/, preset `fuzz`: Clang, ASan + UBSan): only the library modules the
-# harnesses link and the harnesses are built. `make fuzz` runs each for FUZZ_S seconds
+# harnesses link, the harnesses and the tests of core, geo, model and io are built. `make fuzz` runs each for FUZZ_S seconds
 # (FUZZ_PARALLEL at once) on a copy of its seed corpus; `make fuzz-smoke` (part of `make test`)
 # for 10 s, one per core, after the run.sh self-test. Any finding fails.
 FUZZ_S ?= 300
@@ -51,6 +60,9 @@ fuzz: fuzz-build
 	FUZZ_PARALLEL=$(FUZZ_PARALLEL) fuzz/run.sh $(FUZZ_S) build-fuzz
 
 fuzz-smoke: fuzz-build
+	$(MAKE) --no-print-directory fuzz-smoke-run
+
+fuzz-smoke-run:
 	fuzz/selftest/run_test.sh build-fuzz
 	FUZZ_PARALLEL=$(JOBS) fuzz/run.sh 10 build-fuzz
 

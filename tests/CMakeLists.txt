@@ -3,7 +3,15 @@ include(GoogleTest)
 # One test program per module: tests/<module>/*_test.cpp -> fogcal_<module>_tests.
 file(GLOB FOGCAL_TEST_MODULES LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
      CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
+# The Clang fuzz tree (FOGCAL_FUZZ) also runs the tests of the modules below the readers under
+# ASan + UBSan (`ctest --preset fuzz`, part of `make test`); the whole suite runs sanitized in the
+# GCC tree of `make test-asan`.
+set(FOGCAL_FUZZ_TEST_MODULES core geo model io noise sim)
+add_custom_target(fogcal_tests)
 foreach(module IN LISTS FOGCAL_TEST_MODULES)
+  if(FOGCAL_FUZZ AND NOT module IN_LIST FOGCAL_FUZZ_TEST_MODULES)
+    continue()
+  endif()
   if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${module})
     file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp)
     if(sources)
@@ -24,6 +32,7 @@ foreach(module IN LISTS FOGCAL_TEST_MODULES)
       if(module STREQUAL "cli")
         add_dependencies(fogcal_${module}_tests fogcal_cli)
       endif()
+      add_dependencies(fogcal_tests fogcal_${module}_tests)
       gtest_discover_tests(fogcal_${module}_tests DISCOVERY_MODE PRE_TEST
                            PROPERTIES TIMEOUT 600)
     endif()
