@@ -81,11 +81,19 @@ if(FOGCAL_SANITIZE)
 endif()
 if(FOGCAL_FUZZ)
   # Coverage instrumentation without libFuzzer's main (the harnesses link -fsanitize=fuzzer);
-  # UB stops the run so that libFuzzer reports it. Same Eigen note as FOGCAL_SANITIZE.
-  target_compile_options(fogcal_warnings INTERFACE -fsanitize=fuzzer-no-link,address,undefined
-                         -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  # UB stops the run so that libFuzzer reports it. Same Eigen note as FOGCAL_SANITIZE. A target
+  # with the property FOGCAL_FUZZ_PLAIN is compiled without instrumentation (see below).
+  set(instrumented "$<NOT:$<BOOL:$<TARGET_PROPERTY:FOGCAL_FUZZ_PLAIN>>>")
+  target_compile_options(fogcal_warnings INTERFACE
+                         "$<${instrumented}:-fsanitize=fuzzer-no-link,address,undefined>"
+                         "$<${instrumented}:-fno-sanitize-recover=undefined>" -fno-omit-frame-pointer)
   target_link_options(fogcal_warnings INTERFACE -fsanitize=address,undefined)
   target_compile_definitions(fogcal_warnings INTERFACE EIGEN_MALLOC_ALREADY_ALIGNED=1)
+  # Two harnesses (the prior and mcs-scenario readers) link calib and with it optim and nav,
+  # most of the fuzz build's cost: calib, which holds those readers, is instrumented but at -O0;
+  # optim and nav hold no reader and are compiled plain at -O0 (about a quarter of the time).
+  set(FOGCAL_FUZZ_O0_MODULES calib)
+  set(FOGCAL_FUZZ_PLAIN_MODULES optim nav)
 endif()
 
 # Precompiled headers: the third-party headers every translation unit parses. One PCH is built
@@ -129,7 +137,16 @@ function(fogcal_add_module name)
   target_link_libraries(fogcal_${name} PUBLIC ${ARG_PUBLIC_DEPS}
                         PRIVATE ${ARG_PRIVATE_DEPS} $<BUILD_INTERFACE:fogcal_warnings>)
   set_target_properties(fogcal_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME ${name})
-  fogcal_use_pch(fogcal_${name} library)
+  if(FOGCAL_FUZZ AND name IN_LIST FOGCAL_FUZZ_O0_MODULES)
+    target_compile_options(fogcal_${name} PRIVATE -O0)
+    fogcal_use_pch(fogcal_${name} library_O0)  # a PCH is only valid with its own flags
+  elseif(FOGCAL_FUZZ AND name IN_LIST FOGCAL_FUZZ_PLAIN_MODULES)
+    target_compile_options(fogcal_${name} PRIVATE -O0)
+    set_target_properties(fogcal_${name} PROPERTIES FOGCAL_FUZZ_PLAIN ON)
+    fogcal_use_pch(fogcal_${name} library_plain)
+  else()
+    fogcal_use_pch(fogcal_${name} library)
+  endif()
   set(FOGCAL_MODULES ${FOGCAL_MODULES} fogcal_${name} PARENT_SCOPE)
 endfunction()
 

@@ -30,13 +30,13 @@ struct McsArgs {
 void run(McsArgs& a, const CLI::App& sub) {
   calib::McsStudyOptions o = a.o;
   if (!a.scenario.empty()) {
-    // The file first, then the flags given explicitly on the command line.
+    // The file first, then every flag given explicitly on the command line.
     o = calib::read_mcs_scenario(a.scenario, a.o);
     if (sub.count("--methods")) o.methods = a.o.methods;
     if (sub.count("--runs")) o.runs = a.o.runs;
     if (sub.count("--seed")) o.seed = a.o.seed;
     if (sub.count("--truth")) o.truth_mode = a.o.truth_mode;
-    if (sub.count("--prior")) o.estimators.three_phase.prior = a.o.estimators.three_phase.prior;
+    apply_given_swarm_flags(sub, a.o.estimators.three_phase, o.estimators.three_phase);
   }
   if (a.scenario.empty() || !a.noise.file.empty() || sub.count("--arw") ||
       sub.count("--bias-instability")) {
@@ -47,7 +47,7 @@ void run(McsArgs& a, const CLI::App& sub) {
   std::vector<std::string> outputs{a.json, a.table};
   if (!a.plots.empty()) {
     require_gnuplot();
-    std::filesystem::create_directories(a.plots);
+    create_output_folder(a.plots);
     for (const auto& p : report::mcs_figure_paths(a.plots, !o.trace_methods.empty())) {
       outputs.push_back(p.string());
     }
@@ -74,7 +74,7 @@ void register_mcs(CLI::App& app) {
   sub->add_option("--scenario", a->scenario,
                   "Scenario JSON (truth, preset, prior, box, lat_deg, dwell_s, attitudes, noise, "
                   "nafsa, ...); default: the paper's Table 4 sensor, 24 positions, 45.7 deg N, "
-                  "300 s, truth drawn from the prior")
+                  "300 s, truth drawn from the prior. Flags given beside it win over the file")
       ->check(CLI::ExistingFile);
   sub->add_option("--methods", a->o.methods, calib::estimator_choices())
       ->delimiter(',')

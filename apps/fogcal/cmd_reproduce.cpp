@@ -25,7 +25,7 @@ void run(ReproduceArgs& a) {
   a.options.validate();
   a.options.command_line = invocation();
   // Check every output before the long computation: nothing half-written, nothing overwritten.
-  std::filesystem::create_directories(a.out);
+  create_output_folder(a.out);
   for (const auto& p : report::reproduction_outputs(a.out)) check_output_path(p, a.force);
   report::ProgressReporter progress(stderr, a.progress.options());
   const report::ReproduceResult r = report::run_reproduction(a.options, progress.staged());

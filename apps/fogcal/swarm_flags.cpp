@@ -34,4 +34,21 @@ void add_swarm_flags(CLI::App& app, calib::ThreePhaseOptions& tp, bool nafsa_kno
       ->capture_default_str();
 }
 
+void apply_given_swarm_flags(const CLI::App& app, const calib::ThreePhaseOptions& given,
+                             calib::ThreePhaseOptions& to) {
+  auto given_flag = [&app](const char* name) {
+    const CLI::Option* o = app.get_option_no_throw(name);
+    return o != nullptr && o->count() > 0;
+  };
+  if (given_flag("--indicator")) to.indicator = given.indicator;
+  if (given_flag("--phases")) to.mode = given.mode;
+  if (given_flag("--box")) to.box = given.box;
+  if (given_flag("--prior")) to.prior = given.prior;
+  if (given_flag("--max-cycles")) to.max_cycles = given.max_cycles;
+  if (given_flag("--cf-min")) to.nafsa.cf_min = given.nafsa.cf_min;
+  if (given_flag("--cf-max")) to.nafsa.cf_max = given.nafsa.cf_max;
+  if (given_flag("--visual-floor")) to.nafsa.visual_floor = given.nafsa.visual_floor;
+  if (given_flag("--try-number")) to.nafsa.try_number = given.nafsa.try_number;
+}
+
 }  // namespace fogcal::cli

@@ -12,4 +12,9 @@ namespace fogcal::cli {
 /// with `nafsa_knobs`, --cf-min, --cf-max, --visual-floor, --try-number, all bound into `tp`.
 void add_swarm_flags(CLI::App& app, calib::ThreePhaseOptions& tp, bool nafsa_knobs);
 
+/// After a file (an mcs scenario) has set `to`: each of these flags given on the command line
+/// wins, its value taken from `given` (the options the flags were bound into).
+void apply_given_swarm_flags(const CLI::App& app, const calib::ThreePhaseOptions& given,
+                             calib::ThreePhaseOptions& to);
+
 }  // namespace fogcal::cli

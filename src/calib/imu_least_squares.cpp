@@ -6,8 +6,8 @@
 #include <ceres/ceres.h>
 #include <fmt/format.h>
 #include <Eigen/Cholesky>
-#include <Eigen/SVD>
 
+#include "core/detail/eigen_instances.hpp"
 #include "fogcal/calib/information.hpp"
 #include "fogcal/core/error.hpp"
 #include "fogcal/core/numbers.hpp"

@@ -1,7 +1,6 @@
 #include "fogcal/calib/information.hpp"
 
-#include <Eigen/SVD>
-
+#include "core/detail/eigen_instances.hpp"
 #include "fogcal/core/error.hpp"
 
 namespace fogcal::calib {

@@ -6,8 +6,8 @@
 #include <ceres/jet.h>
 #include <fmt/format.h>
 #include <Eigen/QR>
-#include <Eigen/SVD>
 
+#include "core/detail/eigen_instances.hpp"
 #include "fogcal/core/error.hpp"
 #include "fogcal/model/indicator.hpp"
 

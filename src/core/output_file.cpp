@@ -97,7 +97,34 @@ OutputTransaction::~OutputTransaction() {
   if (!committed_) {
     std::error_code ec;
     for (const Staged& s : staged_) fs::remove(s.tmp, ec);
+    // Deepest first; a folder that holds anything (another program's file) stays.
+    for (auto it = created_folders_.rbegin(); it != created_folders_.rend(); ++it) {
+      fs::remove(*it, ec);
+    }
   }
+}
+
+void OutputTransaction::created_folder(const fs::path& dir) {
+  created_folders_.push_back(dir);
+}
+
+void create_output_folder(const fs::path& dir) {
+  if (dir.empty()) throw InputError("output folder is empty");
+  std::vector<fs::path> missing;  // outermost last
+  std::error_code ec;
+  for (fs::path p = fs::absolute(dir, ec); !p.empty() && !fs::exists(fs::symlink_status(p, ec));
+       p = p.parent_path()) {
+    missing.push_back(p);
+    if (p == p.parent_path()) break;
+  }
+  for (auto it = missing.rbegin(); it != missing.rend(); ++it) {
+    if (!fs::create_directory(*it, ec) && ec) {
+      throw_input_error(dir.string(), 0,
+                        fmt::format("cannot create the output folder ({})", ec.message()));
+    }
+    if (OutputTransaction* tx = OutputTransaction::active()) tx->created_folder(*it);
+  }
+  if (!fs::is_directory(dir, ec)) throw_input_error(dir.string(), 0, "is not a folder");
 }
 
 OutputTransaction* OutputTransaction::active() {

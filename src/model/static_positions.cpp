@@ -4,8 +4,8 @@
 #include <cmath>
 
 #include <fmt/format.h>
-#include <Eigen/SVD>
 
+#include "core/detail/eigen_instances.hpp"
 #include "fogcal/core/error.hpp"
 
 namespace fogcal {

@@ -584,9 +584,7 @@ std::string reproduction_html(const ReproduceResult& r, const fs::path& dir) {
 }
 
 void write_reproduction(const ReproduceResult& r, const fs::path& dir, bool force) {
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) throw_input_error(dir.string(), 0, "cannot create the output folder");
+  create_output_folder(dir);
   for (const auto& p : reproduction_outputs(dir)) check_output_path(p, force);
   // Every figure, then gnuplot on two of them at a time.
   std::vector<std::pair<fs::path, FigurePage>> pages;

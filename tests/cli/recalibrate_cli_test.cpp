@@ -171,5 +171,26 @@ TEST(CliMcs, SmallStudyWritesTableAndJson) {
   EXPECT_NE(run_cli("mcs --runs 0").exit_code, 0);
 }
 
+TEST(CliMcs, FlagsGivenBesideAScenarioWinOverTheFile) {
+  const auto d = cli_scratch("mcs-scenario-flags");
+  const auto scenario = d / "scenario.json";
+  spit(scenario, R"({"indicator": "sigma", "box": "paper", "phases": "joint", "runs": 3})");
+  const auto json = d / "mcs.json";
+  auto r = run_cli("mcs --scenario " + scenario.string() +
+                   " --methods lm --indicator rms --box prior --no-traces --json " + json.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  nlohmann::json j = read_json(json);
+  EXPECT_EQ(j["indicator"], "rms");  // the flag, not the file's sigma
+  EXPECT_EQ(j["box"], "prior");
+  EXPECT_EQ(j["phases"], "joint");  // not given: the file's value
+  EXPECT_EQ(j["runs"], 3);
+  // A refused run (existing output, no --force) leaves no --plots folder behind.
+  const auto plots = d / "new" / "plots";
+  r = run_cli("mcs --scenario " + scenario.string() + " --methods lm --no-traces --json " +
+              json.string() + " --plots " + plots.string());
+  EXPECT_EQ(r.exit_code, 4) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(d / "new"));
+}
+
 }  // namespace
 }  // namespace fogcal

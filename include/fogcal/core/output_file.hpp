@@ -48,6 +48,9 @@ class OutputTransaction {
   void stage(const std::filesystem::path& tmp, const std::filesystem::path& final);
   /// The staged temporary file of `final`, or an empty path.
   std::filesystem::path staged(const std::filesystem::path& final) const;
+  /// Records a folder this job created (create_output_folder): removed again, when empty, if
+  /// the transaction is not committed.
+  void created_folder(const std::filesystem::path& dir);
 
  private:
   struct Staged {
@@ -55,8 +58,14 @@ class OutputTransaction {
   };
   std::vector<std::filesystem::path> reserved_;
   std::vector<Staged> staged_;
+  std::vector<std::filesystem::path> created_folders_;
   bool committed_ = false;
 };
+
+/// Creates the output folder `dir` and its missing parents (InputError naming `dir` when it
+/// cannot); inside an OutputTransaction the folders it created are removed again if the job
+/// fails, so a refused or failed command leaves no empty folder behind.
+void create_output_folder(const std::filesystem::path& dir);
 
 /// Where an output this job has written can be read now: its staged temporary file while the
 /// open transaction has not committed it, else `final` itself.
