@@ -25,11 +25,11 @@ if(FOGCAL_UNITY)
   set(CMAKE_UNITY_BUILD ON)
   set(CMAKE_UNITY_BUILD_BATCH_SIZE ${FOGCAL_UNITY_BATCH})
 endif()
-# libFuzzer harnesses (fuzz/): Clang only; every fogcal target is instrumented for coverage and
-# built with AddressSanitizer + UndefinedBehaviorSanitizer (preset `fuzz`, `make fuzz`). The
-# sanitized test suite has its own GCC tree (preset `asan`): under Clang's coverage
-# instrumentation the suite ran 3.3 times longer (20.8 against 6.4 min), more than the separate
-# fuzz build costs (4.5 min).
+# libFuzzer harnesses (fuzz/): Clang only; the fogcal modules are instrumented for coverage and
+# built with AddressSanitizer + UndefinedBehaviorSanitizer (preset `fuzz`, `make fuzz`), and the
+# tests of the reader modules run in the same tree (tests/CMakeLists.txt). The whole sanitized
+# suite has its own GCC tree (preset `asan`, `make test-asan`): under Clang's coverage
+# instrumentation it ran 3.3 times longer (20.8 against 6.4 min).
 option(FOGCAL_FUZZ "Build the libFuzzer harnesses of fuzz/ (Clang)" OFF)
 if(FOGCAL_FUZZ AND NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "FOGCAL_FUZZ needs Clang (libFuzzer): configure with the `fuzz` preset")

@@ -130,3 +130,28 @@ TEST(OutputFile, ExternalOutputsAreStagedToo) {
   fogcal::ExternalOutputFile empty(d / "empty.png", false);
   EXPECT_THROW(empty.commit(), fogcal::InputError);  // the program wrote nothing
 }
+
+TEST(OutputFile, FoldersAFailedJobCreatedAreRemovedAndOthersKept) {
+  const fs::path d = scratch("folders");
+  fs::create_directories(d / "old");
+  {
+    fogcal::OutputTransaction tx;
+    fogcal::create_output_folder(d / "new" / "deeper");
+    fogcal::create_output_folder(d / "old");  // exists: not the job's, never removed
+    EXPECT_TRUE(fs::is_directory(d / "new" / "deeper"));
+    fogcal::write_text_file(d / "new" / "deeper" / "x.txt", "x", false);
+    // No commit: the job failed.
+  }
+  EXPECT_FALSE(fs::exists(d / "new"));
+  EXPECT_TRUE(fs::is_directory(d / "old"));
+  {
+    fogcal::OutputTransaction tx;
+    fogcal::create_output_folder(d / "kept");
+    fogcal::write_text_file(d / "kept" / "y.txt", "y", false);
+    tx.commit();
+  }
+  EXPECT_EQ(slurp(d / "kept" / "y.txt"), "y");
+  { std::ofstream(d / "file") << "f"; }
+  EXPECT_THROW(fogcal::create_output_folder(d / "file"), fogcal::InputError);
+  EXPECT_THROW(fogcal::create_output_folder(d / "file" / "sub"), fogcal::InputError);
+}
