@@ -90,10 +90,11 @@ if(FOGCAL_FUZZ)
   target_link_options(fogcal_warnings INTERFACE -fsanitize=address,undefined)
   target_compile_definitions(fogcal_warnings INTERFACE EIGEN_MALLOC_ALREADY_ALIGNED=1)
   # Two harnesses (the prior and mcs-scenario readers) link calib and with it optim and nav,
-  # most of the fuzz build's cost: calib, which holds those readers, is instrumented but at -O0;
-  # optim and nav hold no reader and are compiled plain at -O0 (about a quarter of the time).
-  set(FOGCAL_FUZZ_O0_MODULES calib)
-  set(FOGCAL_FUZZ_PLAIN_MODULES optim nav)
+  # instrumented the bulk of the fuzz build. They are compiled plain at -O0 (a quarter of the
+  # time), except the two files that hold those readers, compiled on their own and instrumented.
+  set(FOGCAL_FUZZ_PLAIN_MODULES optim nav calib)
+  set(FOGCAL_FUZZ_READER_SOURCES ${PROJECT_SOURCE_DIR}/src/calib/prior.cpp
+      ${PROJECT_SOURCE_DIR}/src/calib/mcs_study.cpp)
 endif()
 
 # Precompiled headers: the third-party headers every translation unit parses. One PCH is built
@@ -137,13 +138,17 @@ function(fogcal_add_module name)
   target_link_libraries(fogcal_${name} PUBLIC ${ARG_PUBLIC_DEPS}
                         PRIVATE ${ARG_PRIVATE_DEPS} $<BUILD_INTERFACE:fogcal_warnings>)
   set_target_properties(fogcal_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME ${name})
-  if(FOGCAL_FUZZ AND name IN_LIST FOGCAL_FUZZ_O0_MODULES)
-    target_compile_options(fogcal_${name} PRIVATE -O0)
-    fogcal_use_pch(fogcal_${name} library_O0)  # a PCH is only valid with its own flags
-  elseif(FOGCAL_FUZZ AND name IN_LIST FOGCAL_FUZZ_PLAIN_MODULES)
+  if(FOGCAL_FUZZ AND name IN_LIST FOGCAL_FUZZ_PLAIN_MODULES)
     target_compile_options(fogcal_${name} PRIVATE -O0)
     set_target_properties(fogcal_${name} PROPERTIES FOGCAL_FUZZ_PLAIN ON)
-    fogcal_use_pch(fogcal_${name} library_plain)
+    fogcal_use_pch(fogcal_${name} library_plain)  # a PCH is only valid with its own flags
+    foreach(source IN LISTS sources)
+      if(source IN_LIST FOGCAL_FUZZ_READER_SOURCES)
+        set_source_files_properties(${source} TARGET_DIRECTORY fogcal_${name} PROPERTIES
+          SKIP_UNITY_BUILD_INCLUSION ON SKIP_PRECOMPILE_HEADERS ON
+          COMPILE_OPTIONS "-O1;-fsanitize=fuzzer-no-link,address,undefined;-fno-sanitize-recover=undefined")
+      endif()
+    endforeach()
   else()
     fogcal_use_pch(fogcal_${name} library)
   endif()

@@ -46,7 +46,7 @@ test-sanitized: fuzz-build
 	$(MAKE) --no-print-directory fuzz-smoke-run
 
 # libFuzzer harnesses (fuzz/, preset `fuzz`: Clang, ASan + UBSan): only the library modules the
-# harnesses link, the harnesses and the tests of core, geo, model, io and sim are built.
+# harnesses link, the harnesses and the tests of core, geo, model and io are built.
 # `make fuzz` runs each for FUZZ_S seconds (FUZZ_PARALLEL at once) on a copy of its seed corpus;
 # `make fuzz-smoke` (in `make test` through test-sanitized) for 10 s, one per core, after the
 # run.sh self-test. Any finding fails.

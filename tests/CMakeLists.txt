@@ -6,7 +6,7 @@ file(GLOB FOGCAL_TEST_MODULES LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOU
 # The Clang fuzz tree (FOGCAL_FUZZ) also runs the tests of the modules below the readers under
 # ASan + UBSan (`ctest --preset fuzz`, part of `make test`); the whole suite runs sanitized in the
 # GCC tree of `make test-asan`.
-set(FOGCAL_FUZZ_TEST_MODULES core geo model io sim)
+set(FOGCAL_FUZZ_TEST_MODULES core geo model io)
 add_custom_target(fogcal_tests)
 foreach(module IN LISTS FOGCAL_TEST_MODULES)
   if(FOGCAL_FUZZ AND NOT module IN_LIST FOGCAL_FUZZ_TEST_MODULES)

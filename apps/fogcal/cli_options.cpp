@@ -89,6 +89,14 @@ GyroNoiseOptions NoiseFlags::options(const CLI::App& app) const {
   return n;
 }
 
+bool NoiseFlags::given(const CLI::App& app) const {
+  for (const char* f : {"--noise", "--arw", "--bias-instability", "--bias-model", "--bias-corr",
+                        "--rrw", "--sf-jitter"}) {
+    if (app.count(f) > 0) return true;
+  }
+  return false;
+}
+
 void add_static_data_options(CLI::App& app, StaticDataOptions& o) {
   add_enum(app, "--gyro-unit", o.unit, kGyroUnitNames,
            "Unit of the gyro outputs of a positions or samples CSV (counts: raw outputs, K in "

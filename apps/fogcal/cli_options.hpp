@@ -61,6 +61,8 @@ struct NoiseFlags {
   void add(CLI::App& app, const std::string& what);
   /// The model the flags describe (InputError for a bad file, OptionError for bad values).
   GyroNoiseOptions options(const CLI::App& app) const;
+  /// True when any of the noise flags was given on the command line.
+  bool given(const CLI::App& app) const;
 };
 
 /// The static-data flags: --gyro-unit and --increments.

@@ -38,10 +38,8 @@ void run(McsArgs& a, const CLI::App& sub) {
     if (sub.count("--truth")) o.truth_mode = a.o.truth_mode;
     apply_given_swarm_flags(sub, a.o.estimators.three_phase, o.estimators.three_phase);
   }
-  if (a.scenario.empty() || !a.noise.file.empty() || sub.count("--arw") ||
-      sub.count("--bias-instability")) {
-    o.scenario.noise = a.noise.options(sub);
-  }
+  // The noise flags are one model: any one given replaces the scenario's noise as a whole.
+  if (a.scenario.empty() || a.noise.given(sub)) o.scenario.noise = a.noise.options(sub);
   if (a.no_traces) o.trace_methods.clear();
   o.validate();
   std::vector<std::string> outputs{a.json, a.table};
@@ -71,10 +69,12 @@ void register_mcs(CLI::App& app) {
       "mcs",
       "Simulated Monte Carlo study: Table 3 per method with RMSE, the fraction held by the "
       "search box and the Cramer-Rao bound, Figs. 1-4");
-  sub->add_option("--scenario", a->scenario,
-                  "Scenario JSON (truth, preset, prior, box, lat_deg, dwell_s, attitudes, noise, "
-                  "nafsa, ...); default: the paper's Table 4 sensor, 24 positions, 45.7 deg N, "
-                  "300 s, truth drawn from the prior. Flags given beside it win over the file")
+  sub->add_option(
+         "--scenario", a->scenario,
+         "Scenario JSON (truth, preset, prior, box, lat_deg, dwell_s, attitudes, noise, "
+         "nafsa, ...); default: the paper's Table 4 sensor, 24 positions, 45.7 deg N, "
+         "300 s, truth drawn from the prior. Flags given beside it win over the file (any noise "
+         "flag replaces the file's noise as a whole)")
       ->check(CLI::ExistingFile);
   sub->add_option("--methods", a->o.methods, calib::estimator_choices())
       ->delimiter(',')

@@ -174,7 +174,8 @@ TEST(CliMcs, SmallStudyWritesTableAndJson) {
 TEST(CliMcs, FlagsGivenBesideAScenarioWinOverTheFile) {
   const auto d = cli_scratch("mcs-scenario-flags");
   const auto scenario = d / "scenario.json";
-  spit(scenario, R"({"indicator": "sigma", "box": "paper", "phases": "joint", "runs": 3})");
+  spit(scenario, R"({"indicator": "sigma", "box": "paper", "phases": "joint", "runs": 3,
+                      "noise": {"sf_jitter_ppm": 3}})");
   const auto json = d / "mcs.json";
   auto r = run_cli("mcs --scenario " + scenario.string() +
                    " --methods lm --indicator rms --box prior --no-traces --json " + json.string());
@@ -184,6 +185,15 @@ TEST(CliMcs, FlagsGivenBesideAScenarioWinOverTheFile) {
   EXPECT_EQ(j["box"], "prior");
   EXPECT_EQ(j["phases"], "joint");  // not given: the file's value
   EXPECT_EQ(j["runs"], 3);
+  EXPECT_DOUBLE_EQ(j["scenario"]["noise"]["sf_jitter_ppm"].get<double>(), 3.0);  // the file's
+  // A noise flag that is not --arw or --bias-instability replaces the file's noise too.
+  const auto json2 = d / "mcs2.json";
+  r = run_cli("mcs --scenario " + scenario.string() +
+              " --methods lm --no-traces --bias-model gauss-markov --json " + json2.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  j = read_json(json2);
+  EXPECT_EQ(j["scenario"]["noise"]["bias_model"], "gauss-markov");
+  EXPECT_DOUBLE_EQ(j["scenario"]["noise"]["sf_jitter_ppm"].get<double>(), 10.0);  // default
   // A refused run (existing output, no --force) leaves no --plots folder behind.
   const auto plots = d / "new" / "plots";
   r = run_cli("mcs --scenario " + scenario.string() + " --methods lm --no-traces --json " +
