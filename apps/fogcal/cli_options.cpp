@@ -1,5 +1,8 @@
 #include "cli_options.hpp"
 
+#include <algorithm>
+#include <array>
+
 #include "fogcal/core/error.hpp"
 #include "fogcal/core/output_file.hpp"
 #include "fogcal/noise/noise_model_file.hpp"
@@ -71,10 +74,18 @@ void NoiseFlags::add(CLI::App& app, const std::string& what) {
       ->capture_default_str();
 }
 
+namespace {
+
+/// The flags that describe the noise without a file (--sf-jitter applies with a file too).
+constexpr std::array<const char*, 5> kDatasheetNoiseFlags = {
+    "--arw", "--bias-instability", "--bias-model", "--bias-corr", "--rrw"};
+
+}  // namespace
+
 GyroNoiseOptions NoiseFlags::options(const CLI::App& app) const {
   GyroNoiseOptions n;
   if (!file.empty()) {
-    for (const char* f : {"--arw", "--bias-instability", "--bias-model", "--bias-corr", "--rrw"}) {
+    for (const char* f : kDatasheetNoiseFlags) {
       if (app.count(f) > 0) {
         throw_option_error(f, "give either --noise FILE or the datasheet flags, not both");
       }
@@ -90,11 +101,9 @@ GyroNoiseOptions NoiseFlags::options(const CLI::App& app) const {
 }
 
 bool NoiseFlags::given(const CLI::App& app) const {
-  for (const char* f : {"--noise", "--arw", "--bias-instability", "--bias-model", "--bias-corr",
-                        "--rrw", "--sf-jitter"}) {
-    if (app.count(f) > 0) return true;
-  }
-  return false;
+  if (app.count("--noise") > 0 || app.count("--sf-jitter") > 0) return true;
+  return std::any_of(kDatasheetNoiseFlags.begin(), kDatasheetNoiseFlags.end(),
+                     [&app](const char* f) { return app.count(f) > 0; });
 }
 
 void add_static_data_options(CLI::App& app, StaticDataOptions& o) {

@@ -1,5 +1,4 @@
 #include "fogcal/report/benchmark_report.hpp"
-#include "fogcal/core/json_file.hpp"
 
 #include <cmath>
 #include <iterator>
@@ -8,9 +7,9 @@
 
 #include <fmt/format.h>
 
-namespace fogcal::report {
+#include "fogcal/core/json_file.hpp"
 
-namespace {}  // namespace
+namespace fogcal::report {
 
 nlohmann::ordered_json benchmark_json(const optim::BenchmarkStudyResult& r) {
   nlohmann::ordered_json j;
