@@ -37,7 +37,11 @@ test-asan: deps
 # `make test` (CI): the Release suite, the installed package, and the Clang sanitizer tree -- the
 # reader modules' tests under ASan + UBSan and every fuzz harness for 10 s. The whole suite under
 # ASan + UBSan (GCC, a second full build) is `make test-asan`; `make test-all` is both.
-test: test-release example test-sanitized
+# The two trees build side by side (a one-file change recompiles one unity batch per tree, each on
+# one core), the example after the Release tree; then each test group runs with every core.
+test: deps
+	$(MAKE) --no-print-directory -j 3 --output-sync=target example fuzz-build
+	$(MAKE) --no-print-directory test-release test-sanitized
 
 test-all: test test-asan
 
@@ -48,8 +52,8 @@ test-sanitized: fuzz-build
 # libFuzzer harnesses (fuzz/, preset `fuzz`: Clang, ASan + UBSan): only the library modules the
 # harnesses link, the harnesses and the tests of core, geo, model and io are built.
 # `make fuzz` runs each for FUZZ_S seconds (FUZZ_PARALLEL at once) on a copy of its seed corpus;
-# `make fuzz-smoke` (in `make test` through test-sanitized) for 10 s, one per core, after the
-# run.sh self-test. Any finding fails.
+# `make fuzz-smoke` (in `make test` through test-sanitized) for 10 s, one more at once than there
+# are cores, after the run.sh self-test. Any finding fails.
 FUZZ_S ?= 300
 FUZZ_JOBS ?= $(JOBS)
 FUZZ_PARALLEL ?= 1
@@ -65,7 +69,7 @@ fuzz-smoke: fuzz-build
 
 fuzz-smoke-run:
 	fuzz/selftest/run_test.sh build-fuzz
-	FUZZ_PARALLEL=$(JOBS) fuzz/run.sh 10 build-fuzz
+	FUZZ_PARALLEL=$$(( $(JOBS) + 1 )) fuzz/run.sh 10 build-fuzz
 
 # Proves the exported package: install into a scratch prefix, build examples/consumer against it.
 example: build
