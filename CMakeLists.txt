@@ -176,6 +176,9 @@ add_custom_target(fogcal_build_info
           -DVERSION=${PROJECT_VERSION} -P ${PROJECT_SOURCE_DIR}/cmake/build_info.cmake
   BYPRODUCTS ${FOGCAL_BUILD_INFO} VERBATIM)
 add_dependencies(fogcal_report fogcal_build_info)
+# Compiled on its own: the first edit of a clean checkout turns the commit "-dirty", and the one
+# file that includes the header recompiles instead of a unity batch of eight.
+set_source_files_properties(src/report/build_info.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_include_directories(fogcal_report PRIVATE ${CMAKE_BINARY_DIR}/generated)
 
 add_library(fogcal INTERFACE)

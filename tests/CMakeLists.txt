@@ -8,6 +8,34 @@ file(GLOB FOGCAL_TEST_MODULES LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOU
 # GCC tree of `make test-asan`.
 set(FOGCAL_FUZZ_TEST_MODULES core geo model io)
 add_custom_target(fogcal_tests)
+
+# FOGCAL_CTEST_PER_SUITE: one CTest test per GoogleTest suite (cmake/gtest_suites.cmake) instead
+# of one per test. Every test program that links the optimisers loads libpagmo, whose static
+# initialisation costs ~90 ms per process: with 206 such tests that was ~20 s of the Release
+# suite's ~110 test-seconds. Off in the sanitizer trees, whose tests are 10-50x slower, so that
+# start-up does not count there and each test keeps its own timeout and place in the schedule.
+if(FOGCAL_SANITIZE OR FOGCAL_FUZZ)
+  set(per_suite_default OFF)
+else()
+  set(per_suite_default ON)
+endif()
+option(FOGCAL_CTEST_PER_SUITE "Register one CTest test per GoogleTest suite" ${per_suite_default})
+function(fogcal_add_gtest_suites target)
+  set(include_file ${CMAKE_CURRENT_BINARY_DIR}/${target}_suites_include.cmake)
+  file(GENERATE OUTPUT ${include_file} CONTENT
+       "set(TEST_TARGET [==[${target}]==])
+set(TEST_EXECUTABLE [==[$<TARGET_FILE:${target}>]==])
+set(TEST_WORKING_DIR [==[${CMAKE_CURRENT_BINARY_DIR}]==])
+set(TEST_TIMEOUT 600)
+set(CTEST_FILE [==[${CMAKE_CURRENT_BINARY_DIR}/${target}_suites_tests.cmake]==])
+include([==[${PROJECT_SOURCE_DIR}/cmake/gtest_suites.cmake]==])
+")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${include_file})
+endfunction()
+# The registration itself, on a stand-in program (tests/cmake/).
+add_test(NAME gtest_suites_registration
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cmake/gtest_suites_test.sh
+                 ${PROJECT_SOURCE_DIR}/cmake/gtest_suites.cmake)
 foreach(module IN LISTS FOGCAL_TEST_MODULES)
   if(FOGCAL_FUZZ AND NOT module IN_LIST FOGCAL_FUZZ_TEST_MODULES)
     continue()
@@ -33,8 +61,12 @@ foreach(module IN LISTS FOGCAL_TEST_MODULES)
         add_dependencies(fogcal_${module}_tests fogcal_cli)
       endif()
       add_dependencies(fogcal_tests fogcal_${module}_tests)
-      gtest_discover_tests(fogcal_${module}_tests DISCOVERY_MODE PRE_TEST
-                           PROPERTIES TIMEOUT 600)
+      if(FOGCAL_CTEST_PER_SUITE)
+        fogcal_add_gtest_suites(fogcal_${module}_tests)
+      else()
+        gtest_discover_tests(fogcal_${module}_tests DISCOVERY_MODE PRE_TEST
+                             PROPERTIES TIMEOUT 600)
+      endif()
     endif()
   endif()
 endforeach()
