@@ -38,10 +38,11 @@ test-asan: deps
 # reader modules' tests under ASan + UBSan and every fuzz harness for 10 s. The whole suite under
 # ASan + UBSan (GCC, a second full build) is `make test-asan`; `make test-all` is both.
 # The two trees build side by side (a one-file change recompiles one unity batch per tree, each on
-# one core), the example after the Release tree; then each test group runs with every core.
+# one core), the example after the Release tree; then the test groups run one after another (-j 1,
+# whatever -j `make test` got), each with every core.
 test: deps
 	$(MAKE) --no-print-directory -j 3 --output-sync=target example fuzz-build
-	$(MAKE) --no-print-directory test-release test-sanitized
+	$(MAKE) --no-print-directory -j 1 test-release test-sanitized
 
 test-all: test test-asan
 

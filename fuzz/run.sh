@@ -34,7 +34,7 @@ if [ -n "$scratch_root" ]; then
 fi
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:allocator_may_return_null=0}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
-# FUZZ_PARALLEL harnesses run at once (default 1; `make fuzz-smoke` uses one per core).
+# FUZZ_PARALLEL harnesses run at once (default 1; `make fuzz-smoke` uses one more than cores).
 parallel=${FUZZ_PARALLEL:-1}
 run_one() {  # name -> $work/rc, $work/last.log
   local name=$1 bin=$build/bin/fuzz_$1 work=$build/fuzz-work/$1

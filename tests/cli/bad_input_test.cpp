@@ -14,6 +14,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "../test_env.hpp"
 #include "cli_test_util.hpp"
 
 namespace fogcal {
@@ -228,6 +229,7 @@ TEST_F(BadInput, ExitCodesPerClass) {
 // Item 3: a command killed mid-run leaves no partial report. Killed once it has begun to stage
 // its files (the first hidden file in the folder), so that the kill lands while it writes.
 TEST_F(BadInput, KilledReproduceLeavesNoReport) {
+  FOGCAL_RELEASE_ONLY("a whole quick reproduction before its files: minutes under the sanitizers");
   const fs::path out = dir_ / "killed";
   const std::string cmd = std::string(FOGCAL_CLI) + " reproduce --quick --quiet --out " +
                           out.string() +
