@@ -90,11 +90,13 @@ if(FOGCAL_FUZZ)
   target_link_options(fogcal_warnings INTERFACE -fsanitize=address,undefined)
   target_compile_definitions(fogcal_warnings INTERFACE EIGEN_MALLOC_ALREADY_ALIGNED=1)
   # Two harnesses (the prior and mcs-scenario readers) link calib and with it optim and nav,
-  # instrumented the bulk of the fuzz build. They are compiled plain at -O0 (a quarter of the
-  # time), except the two files that hold those readers, compiled on their own and instrumented.
-  set(FOGCAL_FUZZ_PLAIN_MODULES optim nav calib)
+  # instrumented the bulk of the fuzz build; sim and noise are simulators and the Allan fit
+  # around one reader each. They are compiled plain at -O0 (a quarter of the time), except the
+  # files that hold the readers, compiled on their own and instrumented.
+  set(FOGCAL_FUZZ_PLAIN_MODULES noise sim optim nav calib)
   set(FOGCAL_FUZZ_READER_SOURCES ${PROJECT_SOURCE_DIR}/src/calib/prior.cpp
-      ${PROJECT_SOURCE_DIR}/src/calib/mcs_study.cpp)
+      ${PROJECT_SOURCE_DIR}/src/calib/mcs_study.cpp ${PROJECT_SOURCE_DIR}/src/noise/noise_model_file.cpp
+      ${PROJECT_SOURCE_DIR}/src/sim/trajectory.cpp)
 endif()
 
 # Precompiled headers: the third-party headers every translation unit parses. One PCH is built

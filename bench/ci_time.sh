@@ -27,6 +27,6 @@ echo "ci_time: $(git log --oneline -1) in $work"
 run clean
 for f in src/report/nav_report.cpp src/io/imu_csv.cpp; do
   touch_file "$f"
-  run "incremental $(basename "$f")"
+  run "incremental_$(basename "$f" .cpp)"
   git checkout -q "$f"
 done
