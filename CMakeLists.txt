@@ -83,10 +83,11 @@ if(FOGCAL_FUZZ)
   # Coverage instrumentation without libFuzzer's main (the harnesses link -fsanitize=fuzzer);
   # UB stops the run so that libFuzzer reports it. Same Eigen note as FOGCAL_SANITIZE. A target
   # with the property FOGCAL_FUZZ_PLAIN is compiled without instrumentation (see below).
+  set(FOGCAL_FUZZ_INSTRUMENTATION -fsanitize=fuzzer-no-link,address,undefined
+      -fno-sanitize-recover=undefined)
   set(instrumented "$<NOT:$<BOOL:$<TARGET_PROPERTY:FOGCAL_FUZZ_PLAIN>>>")
   target_compile_options(fogcal_warnings INTERFACE
-                         "$<${instrumented}:-fsanitize=fuzzer-no-link,address,undefined>"
-                         "$<${instrumented}:-fno-sanitize-recover=undefined>" -fno-omit-frame-pointer)
+                         "$<${instrumented}:${FOGCAL_FUZZ_INSTRUMENTATION}>" -fno-omit-frame-pointer)
   target_link_options(fogcal_warnings INTERFACE -fsanitize=address,undefined)
   target_compile_definitions(fogcal_warnings INTERFACE EIGEN_MALLOC_ALREADY_ALIGNED=1)
   # Two harnesses (the prior and mcs-scenario readers) link calib and with it optim and nav,
@@ -148,7 +149,7 @@ function(fogcal_add_module name)
       if(source IN_LIST FOGCAL_FUZZ_READER_SOURCES)
         set_source_files_properties(${source} TARGET_DIRECTORY fogcal_${name} PROPERTIES
           SKIP_UNITY_BUILD_INCLUSION ON SKIP_PRECOMPILE_HEADERS ON
-          COMPILE_OPTIONS "-O1;-fsanitize=fuzzer-no-link,address,undefined;-fno-sanitize-recover=undefined")
+          COMPILE_OPTIONS "-O1;${FOGCAL_FUZZ_INSTRUMENTATION}")
       endif()
     endforeach()
   else()

@@ -8,6 +8,7 @@ file(GLOB FOGCAL_TEST_MODULES LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOU
 # GCC tree of `make test-asan`.
 set(FOGCAL_FUZZ_TEST_MODULES core geo model io)
 add_custom_target(fogcal_tests)
+set(FOGCAL_TEST_TIMEOUT 600)  # seconds, per CTest test (a suite or a test)
 
 # FOGCAL_CTEST_PER_SUITE: one CTest test per GoogleTest suite (cmake/gtest_suites.cmake) instead
 # of one per test. Every test program that links the optimisers loads libpagmo, whose static
@@ -26,7 +27,7 @@ function(fogcal_add_gtest_suites target)
        "set(TEST_TARGET [==[${target}]==])
 set(TEST_EXECUTABLE [==[$<TARGET_FILE:${target}>]==])
 set(TEST_WORKING_DIR [==[${CMAKE_CURRENT_BINARY_DIR}]==])
-set(TEST_TIMEOUT 600)
+set(TEST_TIMEOUT ${FOGCAL_TEST_TIMEOUT})
 set(CTEST_FILE [==[${CMAKE_CURRENT_BINARY_DIR}/${target}_suites_tests.cmake]==])
 include([==[${PROJECT_SOURCE_DIR}/cmake/gtest_suites.cmake]==])
 ")
@@ -65,7 +66,7 @@ foreach(module IN LISTS FOGCAL_TEST_MODULES)
         fogcal_add_gtest_suites(fogcal_${module}_tests)
       else()
         gtest_discover_tests(fogcal_${module}_tests DISCOVERY_MODE PRE_TEST
-                             PROPERTIES TIMEOUT 600)
+                             PROPERTIES TIMEOUT ${FOGCAL_TEST_TIMEOUT})
       endif()
     endif()
   endif()
