@@ -34,6 +34,13 @@ GyroNoiseOptions GyroNoiseOptions::none() {
 GyroNoiseOptions GyroNoiseOptions::datasheet(double arw_deg_rth, double bias_instability_dph,
                                              BiasModel model, double bias_corr_s,
                                              double rrw_dph_rth) {
+  // Judged in the datasheet's units, under the names the scenario JSON uses: converted first, a
+  // bad --arw would be reported as a white-noise density the user never wrote.
+  constexpr double kMax = 1e6;
+  require_in_range("noise.arw_deg_rth", arw_deg_rth, 0.0, kMax);
+  require_in_range("noise.bias_instability_dph", bias_instability_dph, 0.0, kMax);
+  require_in_range("noise.rrw_dph_rth", rrw_dph_rth, 0.0, kMax);
+  if (model == BiasModel::gauss_markov) require_positive("noise.bias_corr_s", bias_corr_s);
   GyroNoiseOptions n;
   noise::NoiseTerms t;
   t.white = noise::datasheet::white_from_arw_deg_rth(arw_deg_rth);

@@ -48,7 +48,8 @@ struct GyroNoiseOptions {
   static GyroNoiseOptions none();
   /// The same datasheet figures on every axis: ARW (deg/sqrt(h)), bias instability (deg/h) as
   /// flicker or as one Gauss-Markov process of correlation time `bias_corr_s`, rate random walk
-  /// ((deg/h)/sqrt(h)).
+  /// ((deg/h)/sqrt(h)). OptionError naming the figure (noise.arw_deg_rth, ...) when one is
+  /// negative, not finite or absurdly large (> 1e6).
   static GyroNoiseOptions datasheet(double arw_deg_rth, double bias_instability_dph,
                                     BiasModel model = BiasModel::flicker,
                                     double bias_corr_s = 100.0, double rrw_dph_rth = 0.0);
