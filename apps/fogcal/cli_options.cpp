@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdio>
+
+#include <fmt/format.h>
 
 #include "fogcal/core/error.hpp"
 #include "fogcal/core/output_file.hpp"
@@ -46,12 +49,20 @@ CLI::Option* add_position_option(CLI::App& app, const std::string& name,
             target = Geodetic::from_degrees(v.at(0), v.at(1), v.at(2));
           },
           help)
+      ->delimiter(',')
       ->expected(3);
 }
 
 int& exit_code() {
   static int code = 0;
   return code;
+}
+
+void print_warnings(const std::vector<std::string>& warnings,
+                    const std::vector<std::string>& advisories) {
+  std::fflush(stdout);
+  for (const std::string& w : warnings) fmt::print(stderr, "warning: {}\n", w);
+  for (const std::string& w : advisories) fmt::print(stderr, "warning (advice): {}\n", w);
 }
 
 void NoiseFlags::add(CLI::App& app, const std::string& what) {

@@ -20,6 +20,11 @@ namespace fogcal::cli {
 /// The process exit code a command sets (0 unless it says otherwise; errors are main's).
 int& exit_code();
 
+/// Prints each warning on stderr as one `warning: ...` line (advisories too: advice that does not
+/// fail --strict), after the progress line and apart from the results on stdout.
+void print_warnings(const std::vector<std::string>& warnings,
+                    const std::vector<std::string>& advisories = {});
+
 /// Before any work, every output a command will write: plain files and figures (each figure
 /// also writes its .csv and .gp). Each is checked (exists without --force, is an input, folder
 /// missing), two naming one file are refused, a figure needs gnuplot. Empty names are skipped.

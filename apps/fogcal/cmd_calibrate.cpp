@@ -21,7 +21,7 @@ namespace {
 
 struct CalibrateArgs {
   std::string file, preset, json, out, table;
-  double lat_deg = std::nan(""), height_m = 0.0;
+  double lat_deg = std::nan(""), height_m = 0.0, gravity_mps2 = std::nan("");
   std::vector<std::string> sources{"norm", "vertical", "rotation"};
   bool strict = false, force = false, hold_quadratic = false;
   ProgressFlags progress;
@@ -33,7 +33,15 @@ struct CalibrateArgs {
 void run(CalibrateArgs& a, const CLI::App& sub) {
   declare_outputs({a.json, a.out, a.table}, {}, a.force);
   a.o.sources = calib::SourceSet::parse(a.sources, "--sources");
-  if (!std::isnan(a.lat_deg)) a.o.site = Geodetic::from_degrees(a.lat_deg, 0.0, a.height_m);
+  if (!std::isnan(a.lat_deg)) {
+    require_in_range("--lat", a.lat_deg, -90.0, 90.0);
+    require_in_range("--height", a.height_m, -1e4, 1e5);
+    a.o.site = Geodetic::from_degrees(a.lat_deg, 0.0, a.height_m);
+  }
+  if (!std::isnan(a.gravity_mps2)) {
+    require_in_range("--gravity", a.gravity_mps2, 9.7, 9.9);
+    a.o.gravity_mps2 = a.gravity_mps2;
+  }
   if (!a.preset.empty()) a.o.preset = read_imu_coefficients(a.preset);
   a.o.solve.lm.noise = a.noise.options(sub);
   a.o.solve.accel_noise = a.accel_noise.options(sub, a.noise.file);
@@ -44,6 +52,7 @@ void run(CalibrateArgs& a, const CLI::App& sub) {
   progress.finish();
   const std::string text = r.brief_report();
   fmt::print("{}", text);
+  print_warnings(r.warnings, r.advisories);
   if (!a.json.empty()) write_text_file(a.json, r.to_json().dump(2) + "\n", a.force);
   if (!a.table.empty()) write_text_file(a.table, text, a.force);
   if (!a.out.empty()) write_imu_coefficients(a.out, r.estimate, a.force);
@@ -64,6 +73,12 @@ void register_calibrate(CLI::App& app) {
   add_imu_input_options(*sub, a->o.input);
   sub->add_option("--lat", a->lat_deg, "Latitude, deg (default: the log header's)");
   sub->add_option("--height", a->height_m, "Height above the ellipsoid, m")->capture_default_str();
+  sub->add_option("--gravity", a->gravity_mps2,
+                  "Measured local gravity, m/s^2 (default: normal gravity, WGS84 Somigliana, at "
+                  "--lat/--height)");
+  sub->add_flag("--partial", a->o.partial,
+                "When the log cannot determine every coefficient the sources must: estimate what "
+                "it determines and hold the rest at the preset (a warning), instead of refusing");
   sub->add_option("--sources", a->sources, "Gyro information used: norm,vertical,rotation")
       ->delimiter(',')
       ->check(CLI::IsMember(enum_names(calib::kSourceNames)))

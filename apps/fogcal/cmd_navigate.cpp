@@ -41,7 +41,7 @@ void run(NavigateArgs& a) {
   std::optional<TrajectoryLog> ref;
   if (!a.reference.empty()) ref = read_reference_csv(a.reference);
   a.o.keep_trajectory = !a.plot.empty() && ref;
-  fmt::print("{}: samples at {} s, {} coefficient set(s){}\n", a.imu, reader->header().dt_s,
+  fmt::print(stderr, "{}: samples at {} s, {} coefficient set(s){}\n", a.imu, reader->header().dt_s,
              sets.size(), ref ? ", reference " + a.reference : std::string());
   std::optional<ReferenceCsvWriter> out;
   if (!a.out.empty()) out.emplace(a.out, a.force, true, true);

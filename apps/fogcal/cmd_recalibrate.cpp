@@ -43,6 +43,7 @@ void run(RecalibrateArgs& a, const CLI::App& sub) {
   progress.finish();
   const std::string text = r.brief_report();
   fmt::print("{}", text);
+  print_warnings(r.warnings, r.advisories);
   if (!a.json.empty()) write_text_file(a.json, r.to_json().dump(2) + "\n", a.force);
   if (!a.table.empty()) write_text_file(a.table, text, a.force);
   if (!a.out.empty()) write_coefficients(a.out, r.estimate, a.force);

@@ -1,5 +1,6 @@
 // fogcal simulate trajectory: a trajectory (preset or segments JSON) -> raw IMU CSV with the
 // "now" coefficients and sensor noise, the truth CSV and optionally a GNSS/DGPS reference CSV.
+#include <cmath>
 #include <memory>
 #include <string>
 
@@ -8,6 +9,7 @@
 #include "cli_options.hpp"
 #include "cli_progress.hpp"
 #include "commands.hpp"
+#include "fogcal/core/error.hpp"
 #include "fogcal/core/output_file.hpp"
 #include "fogcal/io/imu_csv.hpp"
 #include "fogcal/io/reference_csv.hpp"
@@ -20,7 +22,7 @@ namespace {
 
 struct SimTrajArgs {
   std::string preset, segments, coefficients, out, truth, gnss;
-  double duration_h = 0.0;
+  double duration_h = std::nan("");  ///< NaN: the trajectory's own
   bool no_noise = false, force = false;
   ImuSimOptions o;
   ProgressFlags progress;
@@ -31,7 +33,8 @@ void run(SimTrajArgs& a) {
   declare_outputs({a.out, a.truth, a.gnss}, {}, a.force);
   TrajectorySpec spec =
       a.segments.empty() ? trajectory_preset(a.preset) : read_trajectory(a.segments);
-  if (a.duration_h > 0.0) {
+  if (!std::isnan(a.duration_h)) {
+    require_in_range("--duration-h", a.duration_h, 1e-6, 1e4);
     if (spec.segments.size() != 1) {
       throw CLI::ValidationError("--duration-h",
                                  "only for single-segment trajectories (static24h)");
@@ -41,7 +44,7 @@ void run(SimTrajArgs& a) {
   if (!a.coefficients.empty()) a.o.now = read_coefficients(a.coefficients);
   if (a.no_noise) a.o.silence();
   a.o.gnss.enabled = !a.gnss.empty();
-  fmt::print("simulating '{}': {:.2f} h, {} samples at {} Hz, seed {}\n", spec.name,
+  fmt::print(stderr, "simulating '{}': {:.2f} h, {} samples at {} Hz, seed {}\n", spec.name,
              spec.duration_s() / 3600.0, spec.samples(), spec.rate_hz, a.o.seed);
   report::ProgressReporter progress(stderr, a.progress.options());
   const ImuSimResult sim = simulate_imu(spec, a.o, progress.fraction("simulating"));

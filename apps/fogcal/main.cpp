@@ -1,8 +1,12 @@
 // fogcal: FOG triad recalibration without a turntable, judged by navigation.
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <exception>
 #include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -29,8 +33,8 @@ bool unknown_command(const CLI::App& app, int argc, char** argv) {
   for (const CLI::App* sub : app.get_subcommands({})) {
     names += (names.empty() ? "" : ", ") + sub->get_name();
   }
-  fmt::print(stderr, "error: unknown command '{}'; the commands are {}\nrun with --help\n", argv[1],
-             names);
+  fmt::print(stderr, "error: unknown command '{}'; the commands are {} (run with --help)\n",
+             argv[1], names);
   return true;
 }
 
@@ -48,6 +52,68 @@ void check_seeds(CLI::App& app) {
 }
 
 std::string g_invocation;
+
+/// The sub-command that ran (the deepest one parsed: `simulate static`, not `simulate`).
+const CLI::App* active_command(const CLI::App& app) {
+  for (const CLI::App* sub : app.get_subcommands()) return active_command(*sub);
+  return &app;
+}
+
+/// Library fields whose flag is not their name with '-' for '_' and the unit suffix dropped.
+constexpr std::pair<std::string_view, std::string_view> kFieldFlags[] = {
+    {"site.h_m", "--height"},
+    {"site.lat_deg", "--lat"},
+    {"initial_position.lat_deg", "--position"},
+    {"initial_position.lon_deg", "--position"},
+    {"initial_position.h_m", "--position"},
+    {"max_evaluations", "--max-evals"},
+    {"noise.arw_deg_rth", "--arw"},
+    {"noise.rrw_dph_rth", "--rrw"},
+    {"accel.vrw_ug_rthz", "--vrw"},
+    {"static.window_s", "--static-window"},
+    {"static.threshold_sigma", "--static-threshold"},
+    {"report.fit_tau_min_s", "--fit-tau-min"},
+    {"nafsa.visual_floor", "--visual-floor"},
+};
+
+/// The flag a library field came from, when the user typed it on this command line; empty
+/// otherwise (the value came from a file or a default, and the field's own name is the right one).
+std::string flag_of_field(const CLI::App& cmd, std::string_view field) {
+  std::vector<std::string> candidates;
+  for (const auto& [f, flag] : kFieldFlags) {
+    if (f == field) candidates.emplace_back(flag);
+  }
+  std::string last(
+      field.substr(field.rfind('.') == std::string_view::npos ? 0 : field.rfind('.') + 1));
+  auto dashed = [](std::string s) {
+    std::replace(s.begin(), s.end(), '_', '-');
+    return "--" + s;
+  };
+  candidates.push_back(dashed(last));
+  // The unit suffixes the library's field names carry and the flags do not.
+  for (std::string_view unit : {"_deg_rth", "_dph_rth", "_ug_rthz", "_s", "_m", "_hz", "_deg",
+                                "_dph", "_ppm", "_ug", "_arcsec", "_mps2", "_dps", "_h"}) {
+    if (last.size() > unit.size() && last.ends_with(unit)) {
+      candidates.push_back(dashed(last.substr(0, last.size() - unit.size())));
+    }
+  }
+  for (const std::string& flag : candidates) {
+    const CLI::Option* opt = cmd.get_option_no_throw(flag);
+    if (opt != nullptr && opt->count() > 0) return flag;
+  }
+  return {};
+}
+
+/// "option 'dwell_s': ..." -> "option '--dwell': ..." when the user typed --dwell.
+std::string as_typed(const CLI::App& app, const std::string& message) {
+  constexpr std::string_view kHead = "option '";
+  if (!message.starts_with(kHead)) return message;
+  const std::size_t end = message.find('\'', kHead.size());
+  if (end == std::string::npos) return message;
+  const std::string field = message.substr(kHead.size(), end - kHead.size());
+  const std::string flag = flag_of_field(*active_command(app), field);
+  return flag.empty() ? message : std::string(kHead) + flag + message.substr(end);
+}
 
 }  // namespace
 
@@ -105,10 +171,17 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    // Bad options: one `error:` line naming the option, then a pointer to --help.
-    fmt::print(stderr, "error: {}\nrun with --help for the options\n", e.what());
+    // Bad options: one `error:` line naming the option as typed. A named input file that does
+    // not exist (CLI::ExistingFile) is an input that cannot be used: exit 4, not an option.
+    const std::string what = e.what();
     const bool bad_value = dynamic_cast<const CLI::ValidationError*>(&e) != nullptr ||
                            dynamic_cast<const CLI::ConversionError*>(&e) != nullptr;
+    const bool missing_file =
+        bad_value && (what.find("File does not exist") != std::string::npos ||
+                      what.find("is actually a directory") != std::string::npos);
+    fmt::print(stderr, "error: {}{}\n", what,
+               missing_file ? "" : " (run with --help for the options)");
+    if (missing_file) return fogcal::exit_codes::input;
     return bad_value ? fogcal::exit_codes::option : fogcal::exit_codes::usage;
   } catch (const fogcal::InputError& e) {
     std::fflush(stdout);
@@ -116,7 +189,7 @@ int main(int argc, char** argv) {
     return fogcal::exit_codes::input;
   } catch (const fogcal::OptionError& e) {
     std::fflush(stdout);
-    fmt::print(stderr, "error: {}\n", e.what());
+    fmt::print(stderr, "error: {}\n", as_typed(app, e.what()));
     return fogcal::exit_codes::option;
   } catch (const std::exception& e) {
     std::fflush(stdout);

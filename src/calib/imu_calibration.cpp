@@ -1,10 +1,12 @@
 #include "fogcal/calib/imu_calibration.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
 
 #include <fmt/format.h>
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
 #include "fogcal/core/error.hpp"
@@ -64,6 +66,15 @@ std::string coefficient_name(int index) {
 double spread_at(const CoefficientSpread& s, int index) {
   return index < kNumCoefficients ? s.gyro[static_cast<std::size_t>(index)]
                                   : s.accel[static_cast<std::size_t>(index - kNumCoefficients)];
+}
+
+// The unit a coefficient has in the coefficients file (gyro scale factors per the data's unit).
+std::string raw_unit(int index, GyroUnit unit) {
+  if (index < kNumCoefficients) {
+    return index <= Kgz ? fmt::format("{}/(deg/h)", to_string(unit))
+                        : std::string(coefficient_unit(index));
+  }
+  return std::string(accel_coefficient_unit(index - kNumCoefficients));
 }
 
 // A table cell " value |" ("—" when not determined).
@@ -151,7 +162,61 @@ void check_units(const ImuDwellData& d, const ImuCoefficients& p, double gravity
   }
 }
 
+// What the log offers a calibration, in words, for the message that refuses it: the dwells, the
+// directions their verticals span, the turns between them.
+std::string describe_geometry(const ImuProblem& problem, const ImuParameters& z0) {
+  const ImuDwellData& d = problem.data();
+  std::string s = fmt::format("{} dwell(s)", d.size());
+  if (d.has_accel && d.size() > 0) {
+    Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+    double widest = 0.0;
+    const Eigen::Vector3d first = d.dwells.front().accel.normalized();
+    for (const ImuDwell& w : d.dwells) {
+      const Eigen::Vector3d u = w.accel.normalized();
+      scatter += u * u.transpose();
+      widest = std::max(widest, std::acos(std::clamp(u.dot(first), -1.0, 1.0)));
+    }
+    const Eigen::Vector3d ev =
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(scatter / d.size()).eigenvalues();
+    // A direction counts when the verticals spread along it by more than ~5 degrees rms.
+    const int spanned =
+        static_cast<int>((ev.array() > std::pow(std::sin(5.0 * units::kDeg), 2)).count());
+    s += fmt::format(
+        " whose verticals span {} of 3 directions (at most {:.3g} deg from the "
+        "first dwell's)",
+        spanned, widest / units::kDeg);
+  }
+  double largest = 0.0;
+  for (int k = 0; k < static_cast<int>(d.transitions.size()); ++k) {
+    largest = std::max(largest, Eigen::AngleAxisd(problem.measured_turn(k, z0)).angle());
+  }
+  s += d.transitions.empty() ? std::string(", no turns between them")
+                             : fmt::format(", {} turn(s) between them, the largest {:.3g} deg",
+                                           d.transitions.size(), largest / units::kDeg);
+  return s;
+}
+
+// A source set as --sources takes it: "norm,vertical,rotation".
+std::string flag_list(const SourceSet& s) {
+  std::string n = s.name();
+  std::replace(n.begin(), n.end(), '+', ',');
+  return n;
+}
+
 }  // namespace
+
+ImuParameterFlags required_parameters(const SourceSet& s, bool has_accel) {
+  ImuParameterFlags r{};
+  for (int i = 0; i < kNumObservable; ++i) r[static_cast<std::size_t>(i)] = true;
+  for (int i = kNumObservable; i < kNumCoefficients; ++i)
+    r[static_cast<std::size_t>(i)] = s.needs_accel();
+  if (has_accel) {
+    for (int a = Kax; a <= azo; ++a) r[static_cast<std::size_t>(kAccelOffset + a)] = true;
+    for (int a = Eayx; a <= Eazy; ++a)
+      r[static_cast<std::size_t>(kAccelOffset + a)] = s.needs_accel();
+  }
+  return r;
+}
 
 void ImuCalibrationOptions::validate() const {
   if (sources.empty()) throw_option_error("sources", "no source: norm | vertical | rotation");
@@ -165,6 +230,7 @@ void ImuCalibrationOptions::validate() const {
   dwells.validate();
   input.validate();
   require_in_range("units_tolerance", units_tolerance, 1e-3, 0.9);
+  if (gravity_mps2) require_in_range("gravity", *gravity_mps2, 9.7, 9.9);
 }
 
 ImuCoefficients default_imu_preset(const ImuDwellData& d) {
@@ -236,7 +302,9 @@ ImuCalibrationReport calibrate_imu(const ImuDwellData& data, const ImuCalibratio
     throw_option_error("site", "the latitude of the site is needed (--lat): the log states none");
   }
   r.site = o.site.value_or(*data.site);
-  r.gravity_mps2 = normal_gravity(r.site);
+  r.gravity_mps2 = o.gravity_mps2.value_or(normal_gravity(r.site));
+  r.gravity_source =
+      o.gravity_mps2 ? "measured (--gravity)" : "normal gravity (WGS84, Somigliana) at the site";
   r.preset_given = o.preset.has_value();
   r.preset = o.preset.value_or(default_imu_preset(data));
   if (data.has_accel && !r.preset.accel) r.preset.accel = AccelCoefficients::ideal();
@@ -250,12 +318,55 @@ ImuCalibrationReport calibrate_imu(const ImuDwellData& data, const ImuCalibratio
   check_units(data, r.preset, r.gravity_mps2, o.units_tolerance);
   const AccelCoefficients accel0 = r.preset.accel.value_or(AccelCoefficients::ideal());
   const ImuParameters z0 = imu_parameters(r.preset.gyro, accel0);
-  const ImuProblem problem(data, r.site, z0);
+  const ImuProblem problem(data, r.site, z0, r.gravity_mps2);
   const ImuParameters half = o.solve.prior.half_widths(r.preset.gyro, accel0);
   report(0.05);
 
   // What the sources determine; the fit.
   r.observability = analyse_sources(problem, o.sources, z0, half, o.solve);
+  const ImuParameterFlags required = required_parameters(o.sources, data.has_accel);
+  for (int i = 0; i < kNumImuParameters; ++i) {
+    const auto u = static_cast<std::size_t>(i);
+    if (required[u] && !r.observability.estimated[u])
+      r.undetermined.emplace_back(imu_parameter_name(i));
+  }
+  r.partial = o.partial;
+  if (!r.undetermined.empty()) {
+    const int n_required = static_cast<int>(std::count(required.begin(), required.end(), true));
+    const std::string what = fmt::format(
+        "the sources {} cannot determine {} of the {} parameters they must on these data ({}; "
+        "rank {} of 24): {} has {}",
+        o.sources.name(), r.undetermined.size(), n_required, names_of(r.undetermined),
+        r.observability.rank, data.source.empty() ? std::string("the log") : std::string("it"),
+        describe_geometry(problem, z0));
+    if (!o.partial) {
+      // The sources' fault or the log's: would the richest sources these data allow do?
+      SourceSet richest = SourceSet::only_norm();
+      if (data.has_accel) richest = SourceSet::norm_vertical();
+      if (data.has_accel && !data.transitions.empty()) richest = SourceSet::all();
+      const SourceSetAnalysis best = analyse_sources(problem, richest, z0, half, o.solve);
+      bool richer_helps = !(richest == o.sources);
+      for (int i = 0; i < kNumImuParameters && richer_helps; ++i) {
+        const auto u = static_cast<std::size_t>(i);
+        richer_helps = !(required[u] && !r.observability.estimated[u]) || best.estimated[u];
+      }
+      const std::string cure =
+          richer_helps ? fmt::format(
+                             ". On this log --sources {} determines them (a source sees only some "
+                             "coefficients: docs/calibration.md)",
+                             flag_list(richest))
+                       : std::string(
+                             ". A calibration needs the unit set down in attitudes that point "
+                             "each axis up and down, with the turns between them logged "
+                             "(docs/calibration.md)");
+      throw_input_error(data.source, 0,
+                        what + cure +
+                            "; --partial estimates only what these data determine and holds the "
+                            "rest at the preset");
+    }
+    r.warnings.push_back("--partial: " + what + "; these are held at the preset (" +
+                         (r.preset_given ? "the --preset file" : "ideal triads") + ")");
+  }
   explain_held(r.observability, data.has_accel, r.notes);
   report(0.1);
   r.solution = solve_imu(problem, o.sources, z0, r.observability.estimated, o.solve, [&](int it) {
@@ -331,7 +442,8 @@ ImuCalibrationReport calibrate_imu(const ImuDwellData& data, const ImuCalibratio
     d.tilt_arcsec = e.norm() / units::kArcsec;
     d.sigma_arcsec = std::sqrt(c.trace()) / units::kArcsec;
     const double d2 = e.dot(c.ldlt().solve(e));
-    if (d2 > kOutlierSigma * kOutlierSigma) {
+    // Only a source the fit uses can be judged: without the rotation source no turn is used.
+    if (o.sources.rotation && d2 > kOutlierSigma * kOutlierSigma) {
       r.warnings.push_back(fmt::format(
           "transition {} -> {} (t = {:.1f} s): the carried vertical misses the measured one by "
           "{:.3g} arcsec, {:.1f} sigma: motion lost (a gap, a shock, a spike) or a dwell that "
@@ -348,6 +460,11 @@ ImuCalibrationReport calibrate_imu(const ImuDwellData& data, const ImuCalibratio
                                         "allan`, or the datasheet flags")) {
     r.termination = Termination::poor_fit;
     r.warnings.push_back(std::move(*w));
+  }
+  if (auto w = detail::pessimistic_noise_advice(r.solution.reduced_chi2,
+                                                "give the sensors' measured noise: --noise "
+                                                "N.json from `fogcal allan`")) {
+    r.advisories.push_back(std::move(*w));
   }
   if (!r.solution.converged) {
     r.termination = Termination::not_converged;
@@ -386,7 +503,10 @@ nlohmann::ordered_json ImuCalibrationReport::to_json() const {
   if (sources.rotation) j["sources"].push_back("rotation");
   j["termination"] = std::string(enum_name(kTerminationNames, termination));
   j["warnings"] = warnings;
+  j["advisories"] = advisories;
   j["notes"] = notes;
+  j["partial"] = partial;
+  j["undetermined"] = undetermined;
   j["gyro"] = estimate.gyro;
   j["accel"] =
       estimate.accel ? nlohmann::ordered_json(*estimate.accel) : nlohmann::ordered_json(nullptr);
@@ -434,14 +554,13 @@ nlohmann::ordered_json ImuCalibrationReport::to_json() const {
       "sums)";
   j["crlb"] = crlb;
   nlohmann::ordered_json units_j;
-  for (int i = 0; i < kNumCoefficients; ++i)
-    units_j["gyro"][std::string(kCoefficientNames[static_cast<std::size_t>(i)])] =
-        i <= Kgz ? fmt::format("{}/(deg/h)", to_string(unit)) : std::string(coefficient_unit(i));
-  for (int i = 0; i < kNumAccelCoefficients; ++i)
-    units_j["accel"][std::string(kAccelCoefficientNames[static_cast<std::size_t>(i)])] =
-        std::string(accel_coefficient_unit(i));
+  for (int i = 0; i < kNumImuParameters; ++i)
+    units_j[i < kNumCoefficients ? "gyro" : "accel"][coefficient_name(i)] = raw_unit(i, unit);
   j["coefficient_units"] = units_j;
-  j["site"] = {{"lat_deg", site.lat_deg()}, {"h_m", site.h_m}, {"gravity_mps2", gravity_mps2}};
+  j["site"] = {{"lat_deg", site.lat_deg()},
+               {"h_m", site.h_m},
+               {"gravity_mps2", gravity_mps2},
+               {"gravity_source", gravity_source}};
   j["preset"] = fogcal::to_json(preset);
   j["preset_given"] = preset_given;
   j["lm"] = {{"iterations", solution.iterations},     {"evaluations", solution.evaluations},
@@ -549,8 +668,8 @@ std::string ImuCalibrationReport::brief_report() const {
       "fogcal calibrate {} — sources {} ({} dwells, {} transitions, {:.4f} deg N, gravity "
       "{:.6f} m/s^2)\n\n",
       source, sources.name(), dwells_count, transitions_count, site.lat_deg(), gravity_mps2);
-  s +=
-      "| coef | unit | preset | estimate | change | std | bound |\n|---|---|---|---|---|---|---|\n";
+  s += "| coef | preset | estimate | raw unit | change | std | bound | unit |\n"
+       "|---|---|---|---|---|---|---|---|\n";
   const int n = has_accel ? kNumImuParameters : kNumCoefficients;
   const SourceSetAnalysis* used = nullptr;
   for (const auto& a : ladder) {
@@ -564,12 +683,14 @@ std::string ImuCalibrationReport::brief_report() const {
     const double sd =
         i < kNumCoefficients ? std.gyro_gauge[static_cast<std::size_t>(i)] : spread_at(std, i);
     const double bound = used ? spread_at(used->bound, i) : kNaN;
-    s += fmt::format("| {} | {} | {:.10g} | {:.10g} | {:+.4g} |{}{}\n", coefficient_name(i),
-                     display_unit(i), p, e, change, cell(display_value(i, sd, e)),
-                     cell(display_value(i, bound, e)));
+    s += fmt::format("| {} | {:.10g} | {:.10g} | {} | {:+.4g} |{}{} {} |\n", coefficient_name(i), p,
+                     e, raw_unit(i, unit), change, cell(display_value(i, sd, e)),
+                     cell(display_value(i, bound, e)), display_unit(i));
   }
-  s += "\n(change, std and bound in the unit column; std from (J^T C^-1 J)^-1 at the solution, "
-       "bound: Cramér-Rao of the sources used; — : held or not determined)\n";
+  s += "\n(preset and estimate in the raw unit, as in the coefficients file; change, std and bound "
+       "in the unit column (a scale factor's change as ppm of the preset, its std and bound as ppm "
+       "of the estimate); std from (J^T C^-1 J)^-1 at the "
+       "solution, bound: Cramér-Rao of the sources used; — : held or not determined)\n";
   if (!ladder.empty()) {
     s += "\nInformation ladder — Cramér-Rao bound (1 sigma) per source set on these data:\n\n";
     s += ladder_table();
@@ -585,7 +706,6 @@ std::string ImuCalibrationReport::brief_report() const {
   s += fmt::format("{}; {:.3f} s\n", solution.summary(), wall_s);
   s += fmt::format("termination: {}\n", enum_name(kTerminationNames, termination));
   for (const auto& note : notes) s += "note: " + note + "\n";
-  for (const auto& w : warnings) s += "warning: " + w + "\n";
   return s;
 }
 

@@ -27,19 +27,18 @@ bool is_quadratic(int i) {
   return i >= kAccelOffset + K2ax;
 }
 
-int rank_at(const Eigen::MatrixXd& j, double threshold) {
-  if (j.cols() == 0) return 0;
-  const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(j).singularValues();
-  return static_cast<int>((sv.array() >= threshold).count());
-}
-
-// The ranks of the prior-scaled whitened Jacobian (all 24 columns, the gyro's, the
-// accelerometer's).
-void set_ranks(const Eigen::MatrixXd& js, double thr, SourceSetAnalysis& a) {
+// The ranks: the number of parameters the selection keeps (of all 24, of the gyro's 12, of the
+// accelerometer's 12) -- the same decomposition that decides what is estimated, so a rank and
+// the list of held parameters never disagree. The singular values of the scaled Jacobian are
+// kept for the record.
+void set_ranks(const Eigen::MatrixXd& js, SourceSetAnalysis& a) {
   a.singular_values = Eigen::JacobiSVD<Eigen::MatrixXd>(js).singularValues();
-  a.rank = static_cast<int>((a.singular_values.array() >= thr).count());
-  a.gyro_rank = rank_at(js.leftCols(kNumCoefficients), thr);
-  a.accel_rank = rank_at(js.rightCols(kNumAccelCoefficients), thr);
+  a.gyro_rank = 0;
+  a.accel_rank = 0;
+  for (int i = 0; i < kNumImuParameters; ++i) {
+    if (a.estimated[static_cast<std::size_t>(i)]) ++(i < kAccelOffset ? a.gyro_rank : a.accel_rank);
+  }
+  a.rank = a.gyro_rank + a.accel_rank;
 }
 
 // All residuals in one block, whitened by L (forward substitution).
@@ -283,7 +282,7 @@ SourceSetAnalysis analyse_sources(const ImuProblem& p, const SourceSet& s, const
   }
   const double thr = o.determination_threshold;
   select_determined(js, allowed, thr, a);
-  set_ranks(js, thr, a);
+  set_ranks(js, a);
   a.bound = coefficient_spread(jw, a.estimated, p.data().source);
   return a;
 }
@@ -295,7 +294,6 @@ SourceSetAnalysis ladder_rung(const ImuProblem& p, const SourceSet& s, const Imu
   const Eigen::MatrixXd jw = start_analysis(p, s, z, o, a);
   const Eigen::MatrixXd js = jw * h.asDiagonal();
   const double thr = o.determination_threshold;
-  set_ranks(js, thr, a);
   // The reference: the richest sources the data allow, every parameter of the set free.
   SourceSet richest = SourceSet::only_norm();
   if (p.data().has_accel) richest = SourceSet::norm_vertical();
@@ -320,6 +318,7 @@ SourceSetAnalysis ladder_rung(const ImuProblem& p, const SourceSet& s, const Imu
     }
     if (!changed) break;
   }
+  set_ranks(js, a);
   a.bound = coefficient_spread(jw, a.estimated, p.data().source);
   return a;
 }

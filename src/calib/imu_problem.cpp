@@ -214,8 +214,10 @@ Eigen::Matrix<double, kNumImuParameters, kNumImuParameters> canonical_from_param
 }
 
 ImuProblem::ImuProblem(const ImuDwellData& data, const Geodetic& site,
-                       const ImuParameters& reference)
-    : data_(data), site_(site), gravity_(normal_gravity(site)) {
+                       const ImuParameters& reference, double gravity_mps2)
+    : data_(data),
+      site_(site),
+      gravity_(std::isnan(gravity_mps2) ? normal_gravity(site) : gravity_mps2) {
   data_.check_consistent();
   if (data_.has_accel) {
     const State st = evaluate_state(data_, reference, gravity_, std::sin(site_.lat_rad));

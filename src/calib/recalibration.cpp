@@ -140,7 +140,20 @@ RecalibrationReport recalibrate(const StaticData& data, const RecalibrationOptio
   rep.positions = pos.size();
   rep.preset_given = options.preset.has_value();
   rep.preset = options.preset.value_or(default_preset(data));
-  rep.preset.validate("preset");
+  if (rep.preset_given) {
+    rep.preset.validate("preset");
+  } else {
+    // The default preset comes from the data: a bad one is the data's fault, not an option's.
+    try {
+      rep.preset.validate("preset");
+    } catch (const InputError& e) {
+      throw_input_error(data.source, 0,
+                        fmt::format("the outputs give no usable starting triad (no --preset: K "
+                                    "= the mean output norm / w_ie, {:.6g}): an output out of "
+                                    "range?",
+                                    rep.preset[Kgx]));
+    }
+  }
   rep.indicator = options.estimators.three_phase.indicator;
   rep.runs = options.runs;
   rep.bootstrap = options.bootstrap;
@@ -250,6 +263,11 @@ RecalibrationReport recalibrate(const StaticData& data, const RecalibrationOptio
           ends.push_back(Termination::poor_fit);
           rep.warnings.push_back(std::move(*w));
         }
+        if (auto w = detail::pessimistic_noise_advice(out.lm->reduced_chi2,
+                                                      "give the sensor's measured noise: --noise "
+                                                      "N.json from `fogcal allan`")) {
+          rep.advisories.push_back(std::move(*w));
+        }
       } else if (options.compare_with_lm && out.searched_box) {
         LeastSquaresOptions lo = settings.lm;
         const LeastSquaresResult lm = recalibrate_least_squares(pos, rep.preset, lo);
@@ -298,6 +316,7 @@ nlohmann::ordered_json RecalibrationReport::to_json() const {
   j["bootstrap"] = bootstrap;
   j["termination"] = std::string(enum_name(kTerminationNames, termination));
   j["warnings"] = warnings;
+  j["advisories"] = advisories;
   j["notes"] = notes;
   j["parameters"] = estimate;
   auto finite_or_null = [](const std::array<double, kNumCoefficients>& v) {
@@ -415,7 +434,6 @@ std::string RecalibrationReport::brief_report() const {
   s += fmt::format("; {:.0f} evaluations per run, {:.3f} s\n", evaluations_per_run, wall_s);
   s += fmt::format("termination: {}\n", enum_name(kTerminationNames, termination));
   for (const auto& n : notes) s += "note: " + n + "\n";
-  for (const auto& w : warnings) s += "warning: " + w + "\n";
   return s;
 }
 

@@ -3,6 +3,7 @@
 
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -20,16 +21,39 @@ struct CliRun {
   std::string output;  ///< stdout and stderr
 };
 
-inline CliRun run_cli(const std::string& args) {
-  const std::string cmd = std::string(FOGCAL_CLI) + " " + args + " 2>&1";
-  CliRun r;
+/// Runs shell command `cmd`, appends its stdout to `out`; its exit code (-1: did not exit).
+inline int run_piped(const std::string& cmd, std::string& out) {
   FILE* pipe = ::popen(cmd.c_str(), "r");
-  if (!pipe) return r;
+  if (!pipe) return -1;
   std::array<char, 4096> buf{};
   std::size_t n = 0;
-  while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) r.output.append(buf.data(), n);
+  while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) out.append(buf.data(), n);
   const int status = ::pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+inline CliRun run_cli(const std::string& args) {
+  CliRun r;
+  r.exit_code = run_piped(std::string(FOGCAL_CLI) + " " + args + " 2>&1", r.output);
+  return r;
+}
+
+struct CliStreams {
+  int exit_code = -1;
+  std::string out;  ///< stdout
+  std::string err;  ///< stderr
+};
+
+/// Runs the CLI with stdout and stderr apart (stderr through a temporary file).
+inline CliStreams run_cli_streams(const std::string& args) {
+  char name[] = "/tmp/fogcal_stderr_XXXXXX";
+  const int fd = ::mkstemp(name);
+  if (fd >= 0) ::close(fd);
+  CliStreams r;
+  r.exit_code = run_piped(std::string(FOGCAL_CLI) + " " + args + " 2>" + name, r.out);
+  std::ifstream in(name, std::ios::binary);
+  r.err.assign(std::istreambuf_iterator<char>(in), {});
+  std::filesystem::remove(name);
   return r;
 }
 

@@ -381,12 +381,13 @@ TEST_F(CliNavigate, BadOptionsFailWithoutOutput) {
       " --out " + out.string() + " --json " + json.string() + " --plot " + plot.string();
   const std::string head = "navigate " + path("imu.csv") + " --coefficients " + path("now.json");
   const std::vector<fs::path> files = {out, json, plot, dir_ / "opt.csv", dir_ / "opt.gp"};
-  expect_failure(head + " --align-s -1" + outputs, "align_s", files);
+  expect_failure(head + " --align-s -1" + outputs, "option '--align-s'", files);
   expect_failure(head + " --align-s 1e6" + outputs, "alignment window", files);
   expect_failure(head + " --align sideways" + outputs, "--align", files, true);
-  expect_failure(head + " --output-interval-s 0" + outputs, "output_interval_s", files);
-  expect_failure(head + " --max-duration-s -5" + outputs, "max_duration_s", files);
-  expect_failure(head + " --position 95 114.3 40" + outputs, "lat_deg", files);
+  expect_failure(head + " --output-interval-s 0" + outputs, "option '--output-interval-s'", files);
+  expect_failure(head + " --max-duration-s -5" + outputs, "option '--max-duration-s'", files);
+  expect_failure(head + " --position 95 114.3 40" + outputs, "option '--position'", files);
+  expect_failure(head + " --position 95,114.3,40" + outputs, "option '--position'", files);
   expect_failure(head + " --format psins" + outputs, "imu.csv", files);
   expect_failure("navigate " + path("no_such.csv") + outputs, "no_such.csv", files, true);
   expect_failure(

@@ -54,7 +54,13 @@ struct ImuCalibrationOptions {
   ImuSamplesOptions input;        ///< the reading of a file
   double units_tolerance = 0.1;   ///< mean norms within 1 +- this of K w_ie and K_a gamma
   bool ladder = true;             ///< compute the information ladder
-  void validate() const;          ///< OptionError naming the field
+  /// Measured local gravity, m/s^2; default: normal gravity (WGS84, Somigliana) at the site.
+  std::optional<double> gravity_mps2;
+  /// When the data cannot determine every parameter the sources must (required_parameters):
+  /// false refuses (InputError naming what is missing), true estimates what they determine,
+  /// holds the rest at the preset and warns.
+  bool partial = false;
+  void validate() const;  ///< OptionError naming the field
 };
 
 struct DwellDiagnostics {
@@ -84,6 +90,7 @@ struct ImuCalibrationReport {
   SourceSet sources;
   Geodetic site;
   double gravity_mps2 = 0.0;
+  std::string gravity_source;  ///< "normal gravity (WGS84) at the site" or "measured (--gravity)"
   int dwells_count = 0;
   int transitions_count = 0;
   ImuCoefficients preset;
@@ -101,7 +108,12 @@ struct ImuCalibrationReport {
   std::vector<DwellDiagnostics> dwells;
   std::vector<TransitionDiagnostics> transitions;
   Termination termination = Termination::converged;
-  std::vector<std::string> warnings;
+  /// Required parameters (required_parameters) the data did not determine, held at the preset
+  /// under `partial` (without it the calibration is refused).
+  std::vector<std::string> undetermined;
+  bool partial = false;
+  std::vector<std::string> warnings;    ///< faults: stderr and JSON; --strict: exit 3
+  std::vector<std::string> advisories;  ///< advice, not faults: stderr and JSON, not --strict
   std::vector<std::string> notes;
   double wall_s = 0.0;
 
@@ -109,8 +121,9 @@ struct ImuCalibrationReport {
   /// transitions, wall_s, and the run's details (input, site, preset, lm, termination,
   /// warnings, notes, units).
   nlohmann::ordered_json to_json() const;
-  /// Markdown: the coefficients with std and bound, the information ladder, the termination,
-  /// notes and warnings.
+  /// Markdown: the coefficients with std and bound, the information ladder, the termination
+  /// and the notes. Warnings are not part of it: the CLI prints them on stderr (and the JSON
+  /// holds them).
   std::string brief_report() const;
   /// The information ladder alone (markdown table; also part of brief_report).
   std::string ladder_table() const;
@@ -127,6 +140,14 @@ ImuCalibrationReport calibrate_imu(const ImuDwellData& data, const ImuCalibratio
 ImuCalibrationReport calibrate_imu_file(const std::filesystem::path& path,
                                         const ImuCalibrationOptions& options,
                                         const CalibrationProgress& progress = {});
+
+/// The parameters of z a calibration with sources `s` must determine (whatever the schedule,
+/// a good multi-position log does): the gyro's K, w0 and Egij+Egji always; with the vertical or
+/// rotation source also the antisymmetric Egij-Egji; with accelerometers their K and a_0, and
+/// with the vertical or rotation source their misalignments. Never the quadratic K2 (held when
+/// the data do not separate them from the biases) nor what `s` cannot see by construction (the
+/// triad's rotation under the norm alone).
+ImuParameterFlags required_parameters(const SourceSet& s, bool has_accel);
 
 /// The ideal triads of the data's units (see ImuCalibrationOptions::preset).
 ImuCoefficients default_imu_preset(const ImuDwellData& data);

@@ -14,9 +14,9 @@
 /// the order K, w0, Egij+Egji (gyro), K, a_0, E (accelerometer), Egij-Egji, K2, each kept when
 /// its column, orthogonalised against those already kept, has a norm of at least
 /// `determination_threshold` (default 1: its bound, given the others, is below its prior);
-/// the others are held at the preset. The "rank" of a source set is the number of singular
-/// values of the scaled Jacobian at or above the same threshold (all 24 columns, the gyro's 12,
-/// the accelerometer's 12).
+/// the others are held at the preset. The "rank" of a source set is the number of parameters
+/// this selection keeps (of all 24, the gyro's 12, the accelerometer's 12): the same
+/// decomposition decides what is estimated and what the rank says.
 ///
 /// Weights: the residual covariance of ImuProblem at the starting point (`gls`), its diagonal,
 /// or none; the covariance of the estimate is (J^T C^-1 J)^-1 over the estimated parameters,

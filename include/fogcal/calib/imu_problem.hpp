@@ -40,6 +40,7 @@
 #pragma once
 
 #include <array>
+#include <limits>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -106,7 +107,9 @@ class ImuProblem {
  public:
   /// `reference` fixes the bases B_k of the rotation residuals. Keeps a copy of the data.
   /// InputError (naming the data's source) when the data are inconsistent.
-  ImuProblem(const ImuDwellData& data, const Geodetic& site, const ImuParameters& reference);
+  /// `gravity_mps2`: the local gravity magnitude; NaN: normal gravity at `site`.
+  ImuProblem(const ImuDwellData& data, const Geodetic& site, const ImuParameters& reference,
+             double gravity_mps2 = std::numeric_limits<double>::quiet_NaN());
 
   const ImuDwellData& data() const { return data_; }
   double gravity_mps2() const { return gravity_; }

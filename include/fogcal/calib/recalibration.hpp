@@ -113,15 +113,18 @@ struct RecalibrationReport {
   std::optional<ThreePhaseResult> three_phase;
   std::optional<TurntableResult> turntable;
   Termination termination = Termination::converged;
-  std::vector<std::string> warnings;  ///< said plainly; also in the JSON
-  std::vector<std::string> notes;     ///< facts worth knowing that are not faults
+  std::vector<std::string> warnings;  ///< faults, said plainly (stderr, JSON; --strict: exit 3)
+  /// Warnings that are advice, not faults (a pessimistic noise model): stderr and JSON, and
+  /// they do not fail --strict.
+  std::vector<std::string> advisories;
+  std::vector<std::string> notes;  ///< facts worth knowing that are not faults
 
   /// The result file: method, input, unit, parameters (the 12, a coefficients file other
   /// commands read), std, preset, ppm (K relative to the preset), bound, covariance,
   /// observability, indicator values, termination, warnings, notes, and the run's figures.
   nlohmann::ordered_json to_json() const;
-  /// A few lines: the table of coefficients with units, std and bound, the termination and
-  /// every warning.
+  /// A few lines: the table of coefficients with units, std and bound, the termination and the
+  /// notes. Warnings are not part of it: the CLI prints them on stderr (they are in the JSON).
   std::string brief_report() const;
   /// 0, or 3 when `strict` and there are warnings.
   int exit_code(bool strict) const { return strict && !warnings.empty() ? 3 : 0; }
