@@ -76,6 +76,9 @@ void register_calibrate(CLI::App& app) {
   sub->add_option("--gravity", a->gravity_mps2,
                   "Measured local gravity, m/s^2 (default: normal gravity, WGS84 Somigliana, at "
                   "--lat/--height)");
+  sub->add_option("--horizon-h", a->o.horizon_h,
+                  "Hours after the experiment at which the gyro bias' wander is predicted")
+      ->capture_default_str();
   sub->add_flag("--partial", a->o.partial,
                 "When the log cannot determine every coefficient the sources must: estimate what "
                 "it determines and hold the rest at the preset (a warning), instead of refusing");

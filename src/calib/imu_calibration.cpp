@@ -231,6 +231,7 @@ void ImuCalibrationOptions::validate() const {
   input.validate();
   require_in_range("units_tolerance", units_tolerance, 1e-3, 0.9);
   if (gravity_mps2) require_in_range("gravity", *gravity_mps2, 9.7, 9.9);
+  require_in_range("horizon_h", horizon_h, 1e-3, 1e5);
 }
 
 ImuCoefficients default_imu_preset(const ImuDwellData& d) {
@@ -373,6 +374,11 @@ ImuCalibrationReport calibrate_imu(const ImuDwellData& data, const ImuCalibratio
     report(0.1 + 0.6 * std::min(1.0, (it + 1.0) / o.solve.lm.max_iterations));
   });
   r.std = r.solution.std;
+  if (r.observability.estimated[3] && r.observability.estimated[4] &&
+      r.observability.estimated[5]) {
+    r.gyro_bias = gyro_bias_figures(problem, o.sources, z0, r.solution, r.observability.estimated,
+                                    o.solve, o.horizon_h);
+  }
   r.estimate.gyro = r.solution.gyro;
   if (data.has_accel) r.estimate.accel = r.solution.accel;
   report(0.7);
@@ -511,6 +517,25 @@ nlohmann::ordered_json ImuCalibrationReport::to_json() const {
   j["accel"] =
       estimate.accel ? nlohmann::ordered_json(*estimate.accel) : nlohmann::ordered_json(nullptr);
   j["std"] = spread_json(std, has_accel);
+  if (gyro_bias) {
+    const GyroBiasFigures& b = *gyro_bias;
+    auto triple = [](const std::array<double, 3>& v) {
+      return nlohmann::ordered_json{{"wxo", num(v[0])}, {"wyo", num(v[1])}, {"wzo", num(v[2])}};
+    };
+    j["gyro_bias"] = {
+        {"vs_experiment_average_dph", triple(b.vs_experiment_dph)},
+        {"wander_dph", triple(b.wander_dph)},
+        {"vs_constant_dph", triple(b.vs_constant_dph)},
+        {"horizon_h", b.horizon_h},
+        {"experiment_h", b.experiment_h},
+        {"flicker_band_s", {b.band.tau_min_s, b.band.tau_max_s}},
+        {"note",
+         "1 sigma, deg/h. vs_experiment_average: the estimate's error relative to the bias "
+         "averaged over the dwells (what the calibration achieved); wander: the bias averaged "
+         "over the horizon_h hours after the last dwell against that average (the noise "
+         "model); vs_constant: the table's std, the error against one constant bias for ever, "
+         "which under flicker depends on the band's longest correlation time"}};
+  }
   auto analysis_json = [&](const SourceSetAnalysis& a) {
     nlohmann::ordered_json o;
     o["rank"] = a.rank;
@@ -686,6 +711,21 @@ std::string ImuCalibrationReport::brief_report() const {
     s += fmt::format("| {} | {:.10g} | {:.10g} | {} | {:+.4g} |{}{} {} |\n", coefficient_name(i), p,
                      e, raw_unit(i, unit), change, cell(display_value(i, sd, e)),
                      cell(display_value(i, bound, e)), display_unit(i));
+  }
+  if (gyro_bias) {
+    const GyroBiasFigures& b = *gyro_bias;
+    s += fmt::format(
+        "\nGyro bias, 1 sigma, deg/h (wxo / wyo / wzo):\n"
+        "- against the bias averaged over this {:.3g} h experiment (what the calibration "
+        "achieved): {:.2g} / {:.2g} / {:.2g}\n"
+        "- wander: the bias averaged over the {:g} h after the experiment, against that "
+        "average (noise model; flicker band {:g} .. {:g} s): {:.2g} / {:.2g} / {:.2g}\n"
+        "- against one constant bias for ever (the table's std; under flicker it depends on "
+        "the band's {:g} s): {:.2g} / {:.2g} / {:.2g}\n",
+        b.experiment_h, b.vs_experiment_dph[0], b.vs_experiment_dph[1], b.vs_experiment_dph[2],
+        b.horizon_h, b.band.tau_min_s, b.band.tau_max_s, b.wander_dph[0], b.wander_dph[1],
+        b.wander_dph[2], b.band.tau_max_s, b.vs_constant_dph[0], b.vs_constant_dph[1],
+        b.vs_constant_dph[2]);
   }
   s += "\n(preset and estimate in the raw unit, as in the coefficients file; change, std and bound "
        "in the unit column (a scale factor's change as ppm of the preset, its std and bound as ppm "

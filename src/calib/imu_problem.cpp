@@ -300,7 +300,8 @@ Eigen::Matrix3d ImuProblem::measured_turn(int k, const ImuParameters& z) const {
 
 Eigen::MatrixXd ImuProblem::residual_covariance(const SourceSet& s, const ImuParameters& z,
                                                 const GyroNoiseOptions& gyro,
-                                                const AccelNoiseOptions& accel) const {
+                                                const AccelNoiseOptions& accel,
+                                                bool gyro_about_average) const {
   gyro.validate();
   accel.validate();
   const State st = evaluate_state(data_, z, gravity_, std::sin(site_.lat_rad));
@@ -371,11 +372,18 @@ Eigen::MatrixXd ImuProblem::residual_covariance(const SourceSet& s, const ImuPar
   std::vector<noise::Interval> intervals;
   for (const ImuDwell& d : data_.dwells) intervals.push_back({d.start_s, d.dwell_s});
   Eigen::MatrixXd cov = Eigen::MatrixXd::Zero(rows, rows);
+  // m - 1 w^T m: the dwell means about their length-weighted average.
+  Eigen::MatrixXd about_average = Eigen::MatrixXd::Identity(m, m);
+  if (gyro_about_average) {
+    Eigen::RowVectorXd w(m);
+    for (int k = 0; k < m; ++k) w[k] = data_.dwells[static_cast<std::size_t>(k)].dwell_s;
+    about_average -= Eigen::VectorXd::Ones(m) * (w / w.sum());
+  }
   for (int a = 0; a < 3; ++a) {
     const auto as = static_cast<std::size_t>(a);
     if (!gyro.axes[as].is_zero()) {
-      const Eigen::MatrixXd c =
-          noise::dwell_mean_covariance(gyro.axes[as], intervals, gyro.flicker);
+      Eigen::MatrixXd c = noise::dwell_mean_covariance(gyro.axes[as], intervals, gyro.flicker);
+      if (gyro_about_average) c = about_average * c * about_average.transpose();
       const auto g = g_w.middleCols(a * m, m);
       cov.noalias() += g * c * g.transpose();
     }

@@ -162,3 +162,25 @@ Eigen::MatrixXd dwell_mean_covariance(const NoiseTerms& terms,
 }
 
 }  // namespace fogcal::noise
+
+namespace fogcal::noise {
+
+double bias_wander_variance(const NoiseTerms& terms, const std::vector<Interval>& intervals,
+                            const std::vector<double>& weights, double horizon_s,
+                            const FlickerBand& band) {
+  if (weights.size() != intervals.size() || intervals.empty()) {
+    throw_option_error("weights", "one weight per interval is needed");
+  }
+  require_in_range("horizon_s", horizon_s, 1e-3, 1e12);
+  double end = 0.0;
+  for (const Interval& iv : intervals) end = std::max(end, iv.start_s + iv.duration_s);
+  std::vector<Interval> all = intervals;
+  all.push_back({end, horizon_s});
+  const Eigen::MatrixXd C = dwell_mean_covariance(terms, all, band);
+  Eigen::VectorXd v(static_cast<Eigen::Index>(all.size()));
+  for (std::size_t k = 0; k < weights.size(); ++k) v[static_cast<Eigen::Index>(k)] = -weights[k];
+  v[v.size() - 1] = 1.0;
+  return std::max(0.0, v.dot(C * v));
+}
+
+}  // namespace fogcal::noise

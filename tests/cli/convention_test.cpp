@@ -192,6 +192,16 @@ TEST_F(CliConvention, CalibrateRefusesALogThatIsNoCalibrationExperiment) {
   EXPECT_EQ(run_cli_streams(args + " --partial --force --strict").exit_code, kWarning);
 }
 
+TEST_F(CliConvention, CalibrateRefusesARealVehicleLogThatNeverTurned) {
+  // The PSINS toolbox's RLG log (shared/data): a quasi-static vehicle with some disturbance,
+  // cut into 23 short "dwells" with --min-dwell 10; it never points an axis elsewhere.
+  const std::string log = std::string(FOGCAL_SHARED_DIR) + "/data/psins/lasergyro.imu";
+  if (!fs::exists(log)) GTEST_SKIP() << "no " << log;
+  const fs::path out = dir_ / "lg_c.json";
+  expect_refused("calibrate " + log + " --min-dwell 10 --out " + out.string(), kInput,
+                 "span 1 of 3 directions", out);
+}
+
 TEST_F(CliConvention, CalibrateOnlyJudgesTheSourcesItFits) {
   // A good log: every coefficient determined; under --sources norm no turn is judged.
   const fs::path json = dir_ / "rot.json";

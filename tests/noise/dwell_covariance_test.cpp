@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <Eigen/Eigenvalues>
@@ -224,6 +225,34 @@ TEST(DwellSampler, DrawsHaveTheCovariance) {
   Eigen::MatrixXd bad = Eigen::MatrixXd::Identity(2, 2);
   bad(0, 1) = bad(1, 0) = 2.0;
   EXPECT_THROW(DwellMeanSampler{bad}, OptionError);
+}
+
+TEST(BiasWander, RateRandomWalkHasTheClosedForm) {
+  // x = K W(t): the mean over [T, T + H] minus the mean over [0, T] has variance K^2 (T + H)/3
+  // (double integrals of min(s, t), worked by hand).
+  NoiseTerms rrw;
+  rrw.random_walk = 0.02;
+  const double T = 1800.0, H = 7200.0;
+  const double v = bias_wander_variance(rrw, {{0.0, T}}, {1.0}, H);
+  EXPECT_NEAR(v, rrw.random_walk * rrw.random_walk * (T + H) / 3.0, 1e-12 * v);
+}
+
+TEST(BiasWander, FlickerWanderGrowsWithTheBandAndTheHorizon) {
+  NoiseTerms b;
+  b.flicker = 0.005;
+  const std::vector<Interval> dwells = {{0.0, 300.0}, {320.0, 300.0}};
+  const std::vector<double> w = {0.5, 0.5};
+  FlickerBand narrow, wide;
+  wide.tau_max_s = 1e8;
+  const double a = bias_wander_variance(b, dwells, w, 3600.0, narrow);
+  const double c = bias_wander_variance(b, dwells, w, 86400.0, narrow);
+  const double d = bias_wander_variance(b, dwells, w, 86400.0, wide);
+  EXPECT_GT(a, 0.0);
+  EXPECT_GT(c, a);
+  EXPECT_GT(d, c);
+  // Of the order of the flicker floor 0.664 B at these time scales.
+  EXPECT_GT(std::sqrt(c), 0.3 * 0.664 * b.flicker);
+  EXPECT_LT(std::sqrt(c), 5.0 * 0.664 * b.flicker);
 }
 
 }  // namespace

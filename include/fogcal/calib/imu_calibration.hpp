@@ -34,6 +34,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "fogcal/calib/gyro_bias_figures.hpp"
 #include "fogcal/calib/imu_least_squares.hpp"
 #include "fogcal/calib/recalibration.hpp"
 #include "fogcal/io/imu_dwells.hpp"
@@ -60,6 +61,8 @@ struct ImuCalibrationOptions {
   /// false refuses (InputError naming what is missing), true estimates what they determine,
   /// holds the rest at the preset and warns.
   bool partial = false;
+  /// Hours after the experiment at which the gyro bias' wander is predicted (GyroBiasFigures).
+  double horizon_h = 24.0;
   void validate() const;  ///< OptionError naming the field
 };
 
@@ -105,6 +108,9 @@ struct ImuCalibrationReport {
   /// Footnote of the ladder: the parameter set and what each rung leaves undetermined.
   std::string ladder_footnote() const;
   ImuSolution solution;
+  /// The gyro biases against a constant, against the experiment's average, and their wander
+  /// after it (calib/gyro_bias_figures.hpp); empty when the biases are not estimated.
+  std::optional<GyroBiasFigures> gyro_bias;
   std::vector<DwellDiagnostics> dwells;
   std::vector<TransitionDiagnostics> transitions;
   Termination termination = Termination::converged;

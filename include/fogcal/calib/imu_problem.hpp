@@ -128,10 +128,12 @@ class ImuProblem {
   Eigen::Matrix3d measured_turn(int k, const ImuParameters& z) const;
 
   /// Cov(r) at z under the noise models (see the file comment); rows x rows, in the residuals'
-  /// units.
+  /// units. With `gyro_about_average` the gyro's dwell-mean noise is taken relative to its own
+  /// average over the dwells (weighted by their lengths): m_k - sum_j w_j m_j, the part of the
+  /// noise a bias estimate cannot absorb (calib/gyro_bias_figures.hpp).
   Eigen::MatrixXd residual_covariance(const SourceSet& s, const ImuParameters& z,
-                                      const GyroNoiseOptions& gyro,
-                                      const AccelNoiseOptions& accel) const;
+                                      const GyroNoiseOptions& gyro, const AccelNoiseOptions& accel,
+                                      bool gyro_about_average = false) const;
 
  private:
   ImuDwellData data_;

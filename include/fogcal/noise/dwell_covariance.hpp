@@ -53,6 +53,17 @@ Eigen::MatrixXd dwell_mean_covariance(const NoiseTerms& terms,
                                       const std::vector<Interval>& intervals,
                                       const FlickerBand& band = {});
 
+/// How far the bias wanders from what an experiment averaged: the variance, u^2, of
+///     m_H - sum_k w_k m_k
+/// with m_k the dwell means (weights w, sum w = 1) and m_H the mean over the `horizon_s`
+/// seconds that follow the last interval: the constant part of the bias error a navigation
+/// over that horizon sees after a calibration that achieved the experiment's average. From
+/// dwell_mean_covariance over the intervals and the horizon. Under flicker the figure depends
+/// on the band's tau_max (1/f noise has no variance of its own): state the band with it.
+double bias_wander_variance(const NoiseTerms& terms, const std::vector<Interval>& intervals,
+                            const std::vector<double>& weights, double horizon_s,
+                            const FlickerBand& band = {});
+
 /// Cov(m_i, m_j) of one Gauss-Markov process (sigma, tau) for two non-overlapping intervals or
 /// Var m_i when they are the same interval; the building block above, exposed for tests.
 double gauss_markov_dwell_covariance(double sigma, double tau_s, const Interval& a,
