@@ -24,9 +24,9 @@ struct ReproduceArgs {
 void run(ReproduceArgs& a) {
   a.options.validate();
   a.options.command_line = invocation();
-  // Check every output before the long computation: nothing half-written, nothing overwritten.
-  create_output_folder(a.out);
-  for (const auto& p : report::reproduction_outputs(a.out)) check_output_path(p, a.force);
+  // Check every output before the long computation: nothing half-written, nothing overwritten;
+  // the folder appears, whole, when the command succeeded (with --force: in one swap).
+  create_report_folder(a.out, report::reproduction_outputs(a.out), a.force);
   report::ProgressReporter progress(stderr, a.progress.options());
   const report::ReproduceResult r = report::run_reproduction(a.options, progress.staged());
   progress.stage("writing the report");

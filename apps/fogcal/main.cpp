@@ -47,6 +47,21 @@ void check_seeds(CLI::App& app) {
   for (CLI::App* sub : app.get_subcommands({})) check_seeds(*sub);
 }
 
+/// An output named "" (`--out ""`) would silently write nothing: refused, naming the flag.
+void check_output_names(CLI::App& app) {
+  static const CLI::Validator kName(
+      [](std::string& text) {
+        return text.empty() ? std::string("an empty name; give a file or folder name")
+                            : std::string();
+      },
+      "NAME");
+  for (const char* flag : {"--out", "--json", "--table", "--plot", "--plots", "--csv", "--truth"}) {
+    CLI::Option* o = app.get_option_no_throw(flag);
+    if (o != nullptr && o->get_type_size() > 0) o->check(kName);
+  }
+  for (CLI::App* sub : app.get_subcommands({})) check_output_names(*sub);
+}
+
 std::string g_invocation;
 
 }  // namespace
@@ -56,6 +71,8 @@ const std::string& fogcal::cli::invocation() {
 }
 
 int main(int argc, char** argv) {
+  // Before any thread: an interrupt removes what the command staged and leaves nothing half-done.
+  fogcal::remove_outputs_on_signals();
   for (int i = 0; i < argc; ++i) {
     const std::string arg = i == 0 ? std::string("fogcal") : std::string(argv[i]);
     const bool plain = arg.find_first_of(" \t'\"$") == std::string::npos && !arg.empty();
@@ -92,6 +109,7 @@ int main(int argc, char** argv) {
   fogcal::cli::register_allan(app);
   fogcal::cli::register_plan(app);
   check_seeds(app);
+  check_output_names(app);
   if (unknown_command(app, argc, argv)) return fogcal::exit_codes::usage;
   try {
     // Every output of the command is staged and renamed into place only when it succeeded.

@@ -1,5 +1,8 @@
 #include "fogcal/report/figure.hpp"
 
+#include <sys/statvfs.h>
+#include <sys/wait.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -34,8 +37,20 @@ BoxSummary box_summary(std::vector<double> v) {
   return b;
 }
 
+namespace {
+
+/// True when the filesystem holding `p` has no block left for this user.
+bool device_full(const fs::path& p) {
+  struct statvfs v {};
+  const fs::path dir = fs::absolute(p).parent_path();
+  return ::statvfs(dir.c_str(), &v) == 0 && v.f_bavail == 0;
+}
+
+}  // namespace
+
 bool gnuplot_available() {
-  return std::system("gnuplot --version > /dev/null 2>&1") == 0;
+  std::string why;
+  return run_output_program({"gnuplot", "--version"}, "/dev/null", why) == 0;
 }
 
 std::string gnuplot_literal(std::string_view s) {
@@ -62,17 +77,6 @@ std::string gnuplot_string(std::string_view s) {
 }
 
 namespace {
-
-std::string shell_quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) {
-    if (c == '\'')
-      out += "'\\''";
-    else
-      out += c;
-  }
-  return out + "'";
-}
 
 bool is_image_extension(const fs::path& p) {
   return p.extension() == ".png" || p.extension() == ".svg";
@@ -287,17 +291,22 @@ void write_panels(const std::vector<const Figure*>& panels, const std::string& p
   // command, only when the whole command did).
   ExternalOutputFile image(files.image, force);
   const TempFile run_csv(files.csv), run_script(files.script);
-  {
-    std::ofstream(run_csv.path(), std::ios::binary) << csv;
-    std::ofstream(run_script.path(), std::ios::binary)
-        << script_for(run_csv.path().filename().string(), image.temp().filename().string());
-  }
-  const fs::path dir = path.parent_path().empty() ? fs::path(".") : path.parent_path();
+  // gnuplot reads and writes by absolute names (it runs in this process's folder).
+  write_whole_file(run_csv.path(), csv, files.csv);
+  write_whole_file(
+      run_script.path(),
+      script_for(fs::absolute(run_csv.path()).string(), fs::absolute(image.temp()).string()),
+      files.script);
   const TempFile err(fs::path(files.image) += ".err");
-  const std::string cmd = fmt::format("cd {} && gnuplot {} 2> {}", shell_quote(dir.string()),
-                                      shell_quote(run_script.path().filename().string()),
-                                      shell_quote(err.path().filename().string()));
-  const int rc = std::system(cmd.c_str());
+  std::string why;
+  const int status =
+      run_output_program({"gnuplot", fs::absolute(run_script.path()).string()}, err.path(), why);
+  if (status == -1) {
+    throw InputError(fmt::format("{}: {}{}", files.image.string(), why,
+                                 why.find("No such file") != std::string::npos
+                                     ? " (gnuplot is not on PATH; `make deps` installs it)"
+                                     : ""));
+  }
   std::string err_text;
   {
     std::ifstream in(err.path());
@@ -307,9 +316,14 @@ void write_panels(const std::vector<const Figure*>& panels, const std::string& p
     err_text.pop_back();
   }
   std::error_code ec;
-  if (rc != 0 || !fs::exists(image.temp(), ec) || fs::file_size(image.temp(), ec) == 0) {
-    throw InputError(fmt::format("{}: gnuplot failed (is gnuplot installed? `make deps`): {}",
-                                 files.image.string(), printable(err_text, 400)));
+  const bool drawn = fs::exists(image.temp(), ec) && fs::file_size(image.temp(), ec) > 0;
+  if (status != 0 || !drawn) {
+    std::string what = WIFSIGNALED(status) ? fmt::format("killed by signal {}", WTERMSIG(status))
+                       : status != 0       ? fmt::format("exit {}", WEXITSTATUS(status))
+                                           : "no image written";
+    if (!err_text.empty()) what += ": " + printable(err_text, 400);
+    throw InputError(fmt::format("{}: gnuplot failed ({}){}", files.image.string(), what,
+                                 device_full(image.temp()) ? "; the disk is full" : ""));
   }
   image.commit();
   write_text_file(files.csv, csv, force);
