@@ -226,28 +226,7 @@ TEST_F(BadInput, ExitCodesPerClass) {
   EXPECT_TRUE(contains(r.output, "Exit codes")) << r.output;
 }
 
-// Item 3: a command killed mid-run leaves no partial report. Killed once it has begun to stage
-// its files (the first hidden file in the folder), so that the kill lands while it writes.
-TEST_F(BadInput, KilledReproduceLeavesNoReport) {
-  FOGCAL_RELEASE_ONLY("a whole quick reproduction before its files: minutes under the sanitizers");
-  const fs::path out = dir_ / "killed";
-  const std::string cmd = std::string(FOGCAL_CLI) + " reproduce --quick --quiet --out " +
-                          out.string() +
-                          " > /dev/null 2>&1 & pid=$!; for i in $(seq 1200); do "
-                          "ls -A " +
-                          out.string() +
-                          " 2>/dev/null | grep -q '^[.]' && break; "
-                          "sleep 0.05; done; kill -9 $pid; wait $pid 2>/dev/null; true";
-  ASSERT_EQ(std::system(cmd.c_str()), 0);
-  ASSERT_TRUE(fs::exists(out)) << "the run was killed before it made its folder";
-  int staged = 0;
-  for (const auto& e : fs::directory_iterator(out)) {
-    const std::string name = e.path().filename().string();
-    EXPECT_EQ(name.front(), '.') << "a visible file survived the kill: " << name;
-    staged += name.front() == '.' ? 1 : 0;
-  }
-  EXPECT_GT(staged, 0) << "killed before it staged anything: the test proved nothing";
-}
+// Item 3 (a command killed mid-run leaves no partial report): tests/cli/interrupt_test.cpp.
 
 }  // namespace
 }  // namespace fogcal
