@@ -1,6 +1,8 @@
 // fogcal judge: which coefficient set navigates better, with what confidence -- R noise
 // realisations of a trajectory simulated with the true coefficients, each navigated with every
 // set (judge/judge.hpp).
+#include <cmath>
+#include <cstdlib>
 #include <memory>
 #include <string>
 #include <vector>
@@ -17,6 +19,15 @@
 namespace fogcal::cli {
 
 namespace {
+
+const CLI::Validator kPositiveRate(
+    [](std::string& text) {
+      char* end = nullptr;
+      const double v = std::strtod(text.c_str(), &end);
+      const bool ok = end != text.c_str() && *end == '\0' && std::isfinite(v) && v > 0.0;
+      return ok ? std::string() : "'" + text + "' is not a sample rate (a positive number of Hz)";
+    },
+    "HZ");
 
 struct JudgeArgs {
   std::string trajectory = "static24h", truth, json, plot;
@@ -77,7 +88,8 @@ void register_judge(CLI::App& app) {
   sub->add_option("--threads", a->o.threads, "Threads (0 = all cores)")->capture_default_str();
   sub->add_option("--static-hours", a->static_hours, "static24h: navigation hours")
       ->capture_default_str();
-  sub->add_option("--rate-hz", a->rate_hz, "Sample rate override, Hz (default: the trajectory's)");
+  sub->add_option("--rate-hz", a->rate_hz, "Sample rate override, Hz (default: the trajectory's)")
+      ->check(kPositiveRate);  // 0 or -5 would silently mean "the trajectory's rate"
   a->noise.add(*sub, "of the simulated triad");
   sub->add_option("--json", a->json, "Verdict JSON to write");
   sub->add_option("--plot", a->plot, "Figure F.png or F.svg (with F.csv and F.gp beside it)");

@@ -149,7 +149,16 @@ PlanPoint evaluate(const AttitudeSet& set, double dwell, const PlanOptions& o,
   p.dwell_s = dwell;
   const auto m = static_cast<double>(set.attitudes.size());
   p.experiment_s = m * dwell + (m - 1.0) * o.transition_s;
-  p.bound = cramer_rao_bound(clean, o.preset, noise);
+  try {
+    p.bound = cramer_rao_bound(clean, o.preset, noise);
+  } catch (const InputError& e) {
+    // Named as the user gave it (--positions), not as "attitude set".
+    std::string_view why = e.what();
+    constexpr std::string_view kGeneric = "attitude set: ";
+    if (why.substr(0, kGeneric.size()) == kGeneric) why.remove_prefix(kGeneric.size());
+    throw InputError(
+        fmt::format("attitude set '{}' ({} attitudes): {}", set.name, set.attitudes.size(), why));
+  }
   for (int i = 0; i < 3; ++i) {
     p.scale_factor_ppm = std::max(
         p.scale_factor_ppm,

@@ -104,7 +104,10 @@ TrajectorySpec judge_trajectory(const std::string& name, double static_hours, do
   } else {
     spec = read_trajectory(name);
   }
-  if (rate_hz > 0.0) spec.rate_hz = rate_hz;
+  if (rate_hz != 0.0) {  // 0: the trajectory's own rate; a negative or NaN rate is an error
+    require_positive("rate_hz", rate_hz);
+    spec.rate_hz = rate_hz;
+  }
   spec.validate();
   return spec;
 }

@@ -68,13 +68,24 @@ const Sensor kGyro{"gyro", {"gx", "gy", "gz"}, kGyroKeys, "gauss_markov_dph", id
 const Sensor kAccel{"accel", {"ax", "ay", "az"}, kAccelKeys, "gauss_markov_ug", accel, ug};
 constexpr std::string_view kGmTauKey = "gauss_markov_tau_s";
 
-double number(const json& v, std::string_view source, const std::string& field) {
+// Beyond any real sensor, and far below what overflows the simulation (1e300 deg/sqrt(h) made
+// NaN samples): the bound of the datasheet flags (--arw ...), in the file's datasheet units.
+constexpr double kMaxFigure = 1e6;
+constexpr double kMaxTimeS = 1e12;  // a correlation time: some 30 000 years
+
+double number(const json& v, std::string_view source, const std::string& field,
+              double max = kMaxFigure) {
   if (!v.is_number()) {
     throw_input_error(source, 0, fmt::format("'{}' must be a number, got {}", field, v.dump()));
   }
   const double d = v.get<double>();
   if (!std::isfinite(d) || d < 0.0) {
     throw_input_error(source, 0, fmt::format("'{}' = {} must be a finite number >= 0", field, d));
+  }
+  if (d > max) {
+    throw_input_error(
+        source, 0,
+        fmt::format("'{}' = {:g} is beyond any physical sensor (at most {:g})", field, d, max));
   }
   return d;
 }
@@ -105,7 +116,7 @@ NoiseTerms parse_axis(const json& obj, const Sensor& s, std::string_view source,
       t.gauss_markov.sigma = s.gm_to(number(it.value(), source, field));
       known = true;
     } else if (it.key() == kGmTauKey) {
-      t.gauss_markov.tau_s = number(it.value(), source, field);
+      t.gauss_markov.tau_s = number(it.value(), source, field, kMaxTimeS);
       known = true;
     }
     if (!known) {
@@ -173,9 +184,9 @@ ImuNoiseModel parse_model(const json& j, std::string_view source) {
       for (auto fi = f.begin(); fi != f.end(); ++fi) {
         const std::string field = "flicker." + fi.key();
         if (fi.key() == "tau_min_s") {
-          m.flicker.tau_min_s = number(fi.value(), source, field);
+          m.flicker.tau_min_s = number(fi.value(), source, field, kMaxTimeS);
         } else if (fi.key() == "tau_max_s") {
-          m.flicker.tau_max_s = number(fi.value(), source, field);
+          m.flicker.tau_max_s = number(fi.value(), source, field, kMaxTimeS);
         } else if (fi.key() == "per_decade") {
           if (!fi.value().is_number_integer()) {
             throw_input_error(source, 0, fmt::format("'{}' must be an integer", field));

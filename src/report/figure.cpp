@@ -1,5 +1,6 @@
 #include "fogcal/report/figure.hpp"
 
+#include <sys/resource.h>
 #include <sys/statvfs.h>
 #include <sys/wait.h>
 
@@ -7,6 +8,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
 #include <memory>
 
 #include <fmt/format.h>
@@ -39,11 +41,35 @@ BoxSummary box_summary(std::vector<double> v) {
 
 namespace {
 
-/// True when the filesystem holding `p` has no block left for this user.
-bool device_full(const fs::path& p) {
+/// Why a file may have been cut short: the disk is full, or the file reached the process's
+/// file size limit (`ulimit -f`); "" when neither.
+std::string write_limit(const fs::path& p) {
+  std::error_code ec;
+  const std::uintmax_t size = fs::file_size(p, ec);
   struct statvfs v {};
-  const fs::path dir = fs::absolute(p).parent_path();
-  return ::statvfs(dir.c_str(), &v) == 0 && v.f_bavail == 0;
+  if (::statvfs(fs::absolute(p).parent_path().c_str(), &v) == 0 && v.f_bavail == 0) {
+    return "the disk is full";
+  }
+  struct rlimit limit {};
+  if (!ec && ::getrlimit(RLIMIT_FSIZE, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY &&
+      size >= limit.rlim_cur) {
+    return fmt::format("the file size limit (ulimit -f) is {} bytes", limit.rlim_cur);
+  }
+  return "";
+}
+
+/// A whole image: a PNG ends with its IEND chunk, an SVG with </svg>. (gnuplot exits 0 with
+/// a truncated file when its writes fail.)
+bool image_complete(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+  if (p.extension() == ".svg") {
+    const std::size_t end = bytes.find_last_not_of(" \t\r\n");
+    return end != std::string::npos && end >= 5 && bytes.compare(end - 5, 6, "</svg>") == 0;
+  }
+  static const std::string kIend("\0\0\0\0IEND\xae\x42\x60\x82", 12);
+  return bytes.size() > 8 + kIend.size() && bytes.compare(0, 4, "\x89PNG") == 0 &&
+         bytes.compare(bytes.size() - kIend.size(), kIend.size(), kIend) == 0;
 }
 
 }  // namespace
@@ -322,8 +348,16 @@ void write_panels(const std::vector<const Figure*>& panels, const std::string& p
                        : status != 0       ? fmt::format("exit {}", WEXITSTATUS(status))
                                            : "no image written";
     if (!err_text.empty()) what += ": " + printable(err_text, 400);
+    const std::string limit = drawn ? write_limit(image.temp()) : "";
     throw InputError(fmt::format("{}: gnuplot failed ({}){}", files.image.string(), what,
-                                 device_full(image.temp()) ? "; the disk is full" : ""));
+                                 limit.empty() ? "" : "; " + limit));
+  }
+  if (!image_complete(image.temp())) {
+    const std::string limit = write_limit(image.temp());
+    throw InputError(fmt::format("{}: gnuplot wrote an incomplete image ({} bytes){}{}",
+                                 files.image.string(), fs::file_size(image.temp(), ec),
+                                 limit.empty() ? "" : ": " + limit,
+                                 err_text.empty() ? "" : "; gnuplot: " + printable(err_text, 400)));
   }
   image.commit();
   write_text_file(files.csv, csv, force);

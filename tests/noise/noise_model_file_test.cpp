@@ -107,6 +107,14 @@ TEST(NoiseModelFile, ErrorsNameTheFileAndField) {
                   "flicker.per_decade"));
   EXPECT_TRUE(
       has(error_of(json::parse(R"({"gyro": {"gauss_markov_dph": 0.1}})")), "gauss_markov_tau_s"));
+  // Beyond any physical sensor (1e300 deg/sqrt(h) made the simulation write NaN samples).
+  const std::string huge = error_of(json::parse(R"({"gyro": {"arw_deg_rth": 1e300}})"));
+  EXPECT_TRUE(has(huge, "gyro.arw_deg_rth")) << huge;
+  EXPECT_TRUE(has(huge, "beyond any physical sensor")) << huge;
+  EXPECT_TRUE(has(error_of(json::parse(R"({"gyro": {"gx": {}, "gy": {}, "gz": {"gauss_markov_dph":
+                                          0.1, "gauss_markov_tau_s": 1e200}}})")),
+                  "gyro.gz.gauss_markov_tau_s"));
+  EXPECT_EQ(error_of(json::parse(R"({"gyro": {"arw_deg_rth": 1e6}})")), "");  // the bound itself
   // A file that is not JSON: the file name and "not valid JSON".
   const auto path = std::filesystem::temp_directory_path() / "fogcal_noise_bad.json";
   std::ofstream(path) << "{gyro:";
