@@ -223,6 +223,31 @@ TEST(CliInterrupt, AnInterruptedSimulationLeavesNoFile) {
   }
 }
 
+// Two loose files (no folder to rename whole): a signal that arrives after the first is in
+// place waits for the second, so the pair is never seen half published.
+TEST(CliInterrupt, ASignalInsideACommitOfTwoFilesWaitsForBoth) {
+  const fs::path dir = cli_scratch("interrupt_pair");
+  testing::spit(dir / "seg.json",
+                R"({"rate_hz": 20, "segments": [{"type": "static", "duration_s": 60}]})");
+  for (const int sig : {SIGINT, SIGTERM}) {
+    const fs::path imu = dir / "imu.csv", truth = dir / "truth.csv";
+    fs::remove(imu);
+    fs::remove(truth);
+    const pid_t pid =
+        start_cli({"simulate", "trajectory", "--segments", (dir / "seg.json").string(), "--out",
+                   imu.string(), "--truth", truth.string()},
+                  {}, 0.5);
+    for (int i = 0; i < 4000 && !fs::exists(imu) && !fs::exists(truth); ++i) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    ASSERT_TRUE(fs::exists(imu) || fs::exists(truth)) << "the commit never began";
+    ::kill(pid, sig);
+    wait_for(pid);
+    EXPECT_TRUE(fs::exists(imu) && fs::exists(truth)) << "half published";
+    EXPECT_EQ(temporaries(dir), std::vector<std::string>{});
+  }
+}
+
 // 8 runs at once writing one file without --force: one wins, 7 exit 4 with one error line
 // naming the file; no temporary file is left.
 void race(const fs::path& dir, const std::vector<std::string>& args, const fs::path& target) {
