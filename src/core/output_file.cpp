@@ -284,6 +284,7 @@ void OutputTransaction::discard() {
 }
 
 void OutputTransaction::discard_locked() {
+  if (committed_) return;  // published: nothing of it is staged any more
   std::error_code ec;
   for (const Staged& s : staged_) remove_temp(s.tmp);
   staged_.clear();
