@@ -5,8 +5,11 @@
 /// `write_figure` writes `<stem>.csv`, `<stem>.gp` and runs gnuplot to make the image: the
 /// path itself, which must end in `.png` or `.svg` (the terminal follows the extension:
 /// pngcairo or svg; any other name is refused with InputError, never renamed). Throws
-/// InputError when gnuplot is missing or fails. Every text (titles, labels, legend entries,
-/// file names) goes into the script as a single-quoted gnuplot string (gnuplot_string), so a
+/// InputError when gnuplot is missing or fails, naming the cause: gnuplot not on PATH, its exit
+/// status and stderr, or an image it left cut short (gnuplot exits 0 when its writes fail; a
+/// PNG must end in IEND, an SVG in </svg>) with the disk full or the file size limit reached.
+/// gnuplot runs without a shell (run_output_program), stopped if fogcal is interrupted. Every
+/// text (titles, labels, legend entries, file names) goes into the script as a single-quoted gnuplot string (gnuplot_string), so a
 /// backquote or a double quote in a title or file name is text, never a shell command.
 ///
 /// Series kinds:
