@@ -9,8 +9,9 @@
 /// status and stderr, or an image it left cut short (gnuplot exits 0 when its writes fail; a
 /// PNG must end in IEND, an SVG in </svg>) with the disk full or the file size limit reached.
 /// gnuplot runs without a shell (run_output_program), stopped if fogcal is interrupted. Every
-/// text (titles, labels, legend entries, file names) goes into the script as a single-quoted gnuplot string (gnuplot_string), so a
-/// backquote or a double quote in a title or file name is text, never a shell command.
+/// text (titles, labels, legend entries, file names) goes into the script as a single-quoted
+/// gnuplot string (gnuplot_string), so a backquote or a double quote in a title or file name is
+/// text, never a shell command.
 ///
 /// Series kinds:
 ///   lines / points / linespoints   y(x); `color`, `dash`, `line_width`, `point_type`,
