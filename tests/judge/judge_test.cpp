@@ -112,6 +112,16 @@ TEST(Judge, BadOptionsNameTheField) {
   o.threads = -1;
   EXPECT_THROW(judge(o, {}), OptionError);
   EXPECT_THROW(judge_trajectory("static24h", 0.0), OptionError);
+  // A negative or NaN rate is an error, not "the trajectory's own rate" (0 is that).
+  for (const double rate : {-5.0, std::nan("")}) {
+    try {
+      judge_trajectory("static24h", 1.0, rate);
+      FAIL() << rate << " Hz accepted";
+    } catch (const OptionError& e) {
+      EXPECT_NE(std::string(e.what()).find("rate_hz"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_GT(judge_trajectory("static24h", 1.0, 0.0).rate_hz, 0.0);
 }
 
 }  // namespace
