@@ -1,9 +1,14 @@
 #include "fogcal/report/figure.hpp"
 
+#include <sys/resource.h>
+#include <sys/statvfs.h>
+#include <sys/wait.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
 #include <memory>
 
 #include <fmt/format.h>
@@ -34,8 +39,44 @@ BoxSummary box_summary(std::vector<double> v) {
   return b;
 }
 
+namespace {
+
+/// Why a file may have been cut short: the disk is full, or the file reached the process's
+/// file size limit (`ulimit -f`); "" when neither.
+std::string write_limit(const fs::path& p) {
+  std::error_code ec;
+  const std::uintmax_t size = fs::file_size(p, ec);
+  struct statvfs v {};
+  if (::statvfs(fs::absolute(p).parent_path().c_str(), &v) == 0 && v.f_bavail == 0) {
+    return "the disk is full";
+  }
+  struct rlimit limit {};
+  if (!ec && ::getrlimit(RLIMIT_FSIZE, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY &&
+      size >= limit.rlim_cur) {
+    return fmt::format("the file size limit (ulimit -f) is {} bytes", limit.rlim_cur);
+  }
+  return "";
+}
+
+/// A whole image: a PNG ends with its IEND chunk, an SVG with </svg>. (gnuplot exits 0 with
+/// a truncated file when its writes fail.)
+bool image_complete(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+  if (p.extension() == ".svg") {
+    const std::size_t end = bytes.find_last_not_of(" \t\r\n");
+    return end != std::string::npos && end >= 5 && bytes.compare(end - 5, 6, "</svg>") == 0;
+  }
+  static const std::string kIend("\0\0\0\0IEND\xae\x42\x60\x82", 12);
+  return bytes.size() > 8 + kIend.size() && bytes.compare(0, 4, "\x89PNG") == 0 &&
+         bytes.compare(bytes.size() - kIend.size(), kIend.size(), kIend) == 0;
+}
+
+}  // namespace
+
 bool gnuplot_available() {
-  return std::system("gnuplot --version > /dev/null 2>&1") == 0;
+  std::string why;
+  return run_output_program({"gnuplot", "--version"}, "/dev/null", why) == 0;
 }
 
 std::string gnuplot_literal(std::string_view s) {
@@ -62,17 +103,6 @@ std::string gnuplot_string(std::string_view s) {
 }
 
 namespace {
-
-std::string shell_quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) {
-    if (c == '\'')
-      out += "'\\''";
-    else
-      out += c;
-  }
-  return out + "'";
-}
 
 bool is_image_extension(const fs::path& p) {
   return p.extension() == ".png" || p.extension() == ".svg";
@@ -287,17 +317,22 @@ void write_panels(const std::vector<const Figure*>& panels, const std::string& p
   // command, only when the whole command did).
   ExternalOutputFile image(files.image, force);
   const TempFile run_csv(files.csv), run_script(files.script);
-  {
-    std::ofstream(run_csv.path(), std::ios::binary) << csv;
-    std::ofstream(run_script.path(), std::ios::binary)
-        << script_for(run_csv.path().filename().string(), image.temp().filename().string());
-  }
-  const fs::path dir = path.parent_path().empty() ? fs::path(".") : path.parent_path();
+  // gnuplot reads and writes by absolute names (it runs in this process's folder).
+  write_whole_file(run_csv.path(), csv, files.csv);
+  write_whole_file(
+      run_script.path(),
+      script_for(fs::absolute(run_csv.path()).string(), fs::absolute(image.temp()).string()),
+      files.script);
   const TempFile err(fs::path(files.image) += ".err");
-  const std::string cmd = fmt::format("cd {} && gnuplot {} 2> {}", shell_quote(dir.string()),
-                                      shell_quote(run_script.path().filename().string()),
-                                      shell_quote(err.path().filename().string()));
-  const int rc = std::system(cmd.c_str());
+  std::string why;
+  const int status =
+      run_output_program({"gnuplot", fs::absolute(run_script.path()).string()}, err.path(), why);
+  if (status == -1) {
+    throw InputError(fmt::format("{}: {}{}", files.image.string(), why,
+                                 why.find("No such file") != std::string::npos
+                                     ? " (gnuplot is not on PATH; `make deps` installs it)"
+                                     : ""));
+  }
   std::string err_text;
   {
     std::ifstream in(err.path());
@@ -307,9 +342,22 @@ void write_panels(const std::vector<const Figure*>& panels, const std::string& p
     err_text.pop_back();
   }
   std::error_code ec;
-  if (rc != 0 || !fs::exists(image.temp(), ec) || fs::file_size(image.temp(), ec) == 0) {
-    throw InputError(fmt::format("{}: gnuplot failed (is gnuplot installed? `make deps`): {}",
-                                 files.image.string(), printable(err_text, 400)));
+  const bool drawn = fs::exists(image.temp(), ec) && fs::file_size(image.temp(), ec) > 0;
+  if (status != 0 || !drawn) {
+    std::string what = WIFSIGNALED(status) ? fmt::format("killed by signal {}", WTERMSIG(status))
+                       : status != 0       ? fmt::format("exit {}", WEXITSTATUS(status))
+                                           : "no image written";
+    if (!err_text.empty()) what += ": " + printable(err_text, 400);
+    const std::string limit = drawn ? write_limit(image.temp()) : "";
+    throw InputError(fmt::format("{}: gnuplot failed ({}){}", files.image.string(), what,
+                                 limit.empty() ? "" : "; " + limit));
+  }
+  if (!image_complete(image.temp())) {
+    const std::string limit = write_limit(image.temp());
+    throw InputError(fmt::format("{}: gnuplot wrote an incomplete image ({} bytes){}{}",
+                                 files.image.string(), fs::file_size(image.temp(), ec),
+                                 limit.empty() ? "" : ": " + limit,
+                                 err_text.empty() ? "" : "; gnuplot: " + printable(err_text, 400)));
   }
   image.commit();
   write_text_file(files.csv, csv, force);
