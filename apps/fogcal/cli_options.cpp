@@ -106,12 +106,4 @@ bool NoiseFlags::given(const CLI::App& app) const {
                      [&app](const char* f) { return app.count(f) > 0; });
 }
 
-void add_static_data_options(CLI::App& app, StaticDataOptions& o) {
-  add_enum(app, "--gyro-unit", o.unit, kGyroUnitNames,
-           "Unit of the gyro outputs of a positions or samples CSV (counts: raw outputs, K in "
-           "output units per deg/h); IMU logs state their own");
-  app.add_flag("--increments", o.increments,
-               "Samples CSV: each gyro value is the increment over its sample interval");
-}
-
 }  // namespace fogcal::cli

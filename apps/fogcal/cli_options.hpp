@@ -1,6 +1,6 @@
 // Option binding shared by the sub-commands: enum flags whose choices come from the library's
-// own tables, the gyro noise flags (one set of defaults: GyroNoiseOptions), the static-data
-// flags, and the exit code a command asks main to return.
+// own tables, the gyro noise flags (one set of defaults: GyroNoiseOptions) and the exit code a
+// command asks main to return.
 #pragma once
 
 #include <cmath>
@@ -64,8 +64,5 @@ struct NoiseFlags {
   /// True when any of the noise flags was given on the command line.
   bool given(const CLI::App& app) const;
 };
-
-/// The static-data flags: --gyro-unit and --increments.
-void add_static_data_options(CLI::App& app, StaticDataOptions& o);
 
 }  // namespace fogcal::cli

@@ -8,6 +8,7 @@
 #include "cli_progress.hpp"
 #include "commands.hpp"
 #include "fogcal/report/allan_report.hpp"
+#include "input_flags.hpp"
 
 namespace fogcal::cli {
 
@@ -17,6 +18,7 @@ struct AllanArgs {
   std::string file, coefficients;
   bool full_overlap = false, force = false;
   report::AllanInputOptions in;
+  InputFlags input;
   report::AllanReportOptions o;
   report::AllanOutputs outputs;
   ProgressFlags progress;
@@ -24,6 +26,7 @@ struct AllanArgs {
 
 void run(AllanArgs& a) {
   a.outputs.check(a.force);
+  a.input.apply(a.in);
   if (!a.coefficients.empty()) {
     a.in.coefficients = read_coefficients(a.coefficients);
     a.in.coefficients_source = a.coefficients;
@@ -50,11 +53,11 @@ void register_allan(CLI::App& app) {
       "intervals, the IEEE 952 5-term fit (N, B, K, Q, R) with bootstrap errors; the "
       "JSON is also a --noise model file");
   sub->add_option("FILE", a->file,
-                  "Static log: IMU CSV, PSINS .imu, PSINS binary, FRD increments or samples CSV")
+                  "Static log: IMU CSV, PSINS .imu, PSINS binary, FRD increments, samples CSV or "
+                  "delimited CSV")
       ->required()
       ->check(CLI::ExistingFile);
-  sub->add_option("--format", a->in.format, "Log format: " + report::allan_format_choices())
-      ->capture_default_str();
+  a->input.add(*sub);
   sub->add_option("--coefficients", a->coefficients,
                   "Coefficients JSON: compensate the gyro outputs to deg/h (needed for raw counts)")
       ->check(CLI::ExistingFile);

@@ -14,6 +14,7 @@
 #include "fogcal/calib/imu_calibration.hpp"
 #include "fogcal/core/output_file.hpp"
 #include "imu_flags.hpp"
+#include "input_flags.hpp"
 
 namespace fogcal::cli {
 
@@ -27,12 +28,14 @@ struct CalibrateArgs {
   ProgressFlags progress;
   NoiseFlags noise;
   AccelNoiseFlags accel_noise;
+  InputFlags input;
   calib::ImuCalibrationOptions o;
 };
 
 void run(CalibrateArgs& a, const CLI::App& sub) {
   declare_outputs({a.json, a.out, a.table}, {}, a.force);
   a.o.sources = calib::SourceSet::parse(a.sources, "--sources");
+  a.o.input = a.input.imu_samples();
   if (!std::isnan(a.lat_deg)) a.o.site = Geodetic::from_degrees(a.lat_deg, 0.0, a.height_m);
   if (!a.preset.empty()) a.o.preset = read_imu_coefficients(a.preset);
   a.o.solve.lm.noise = a.noise.options(sub);
@@ -58,10 +61,11 @@ void register_calibrate(CLI::App& app) {
       "calibrate",
       "Calibrate gyros and accelerometers from one hand-rotated multi-position log (no "
       "turntable): Earth-rate norm, verticals and the rotations between the dwells");
-  sub->add_option("FILE", a->file, "Samples CSV (t,Ngx,Ngy,Ngz,ax,ay,az) or IMU log")
+  sub->add_option("FILE", a->file,
+                  "Samples CSV (t,Ngx,Ngy,Ngz,ax,ay,az), delimited CSV (csv) or IMU log")
       ->required()
       ->check(CLI::ExistingFile);
-  add_imu_input_options(*sub, a->o.input);
+  a->input.add(*sub);
   sub->add_option("--lat", a->lat_deg, "Latitude, deg (default: the log header's)");
   sub->add_option("--height", a->height_m, "Height above the ellipsoid, m")->capture_default_str();
   sub->add_option("--sources", a->sources, "Gyro information used: norm,vertical,rotation")

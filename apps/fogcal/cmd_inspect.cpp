@@ -10,6 +10,7 @@
 #include "fogcal/core/output_file.hpp"
 #include "fogcal/io/static_data.hpp"
 #include "fogcal/report/inspect_report.hpp"
+#include "input_flags.hpp"
 
 namespace fogcal::cli {
 
@@ -21,10 +22,12 @@ struct InspectArgs {
   std::string json;
   bool force = false;
   StaticDataOptions data;
+  InputFlags input;
 };
 
-void run(const InspectArgs& a) {
+void run(InspectArgs& a) {
   declare_outputs({a.json}, {}, a.force);
+  a.input.apply(a.data);
   const StaticData data = load_static_data(a.file, a.data);
   std::optional<Coefficients> c;
   if (!a.coefficients.empty()) c = read_coefficients(a.coefficients);
@@ -44,12 +47,12 @@ void register_inspect(CLI::App& app) {
       "inspect",
       "Per-position mean rates and norms of a positions CSV, samples CSV or PSINS log; "
       "with --coefficients also the indicators sigma and rms");
-  sub->add_option("FILE", args->file, "Positions CSV, samples CSV or PSINS .imu")
+  sub->add_option("FILE", args->file, "Positions CSV, samples CSV, delimited CSV or an IMU log")
       ->required()
       ->check(CLI::ExistingFile);
   sub->add_option("--coefficients", args->coefficients, "Coefficients JSON to compensate with")
       ->check(CLI::ExistingFile);
-  add_static_data_options(*sub, args->data);
+  args->input.add(*sub);
   sub->add_option("--json", args->json, "Write the summary as JSON");
   sub->add_flag("--force", args->force, "Overwrite an existing output");
   sub->callback([args] { run(*args); });

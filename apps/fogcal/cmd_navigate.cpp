@@ -14,6 +14,7 @@
 #include "fogcal/judge/log_verdict.hpp"
 #include "fogcal/report/nav_figures.hpp"
 #include "fogcal/report/nav_report.hpp"
+#include "input_flags.hpp"
 
 namespace fogcal::cli {
 
@@ -21,7 +22,7 @@ namespace {
 
 struct NavigateArgs {
   std::string imu, reference, out, json, plot;
-  ImuFormat format = ImuFormat::automatic;
+  InputFlags input;
   std::vector<std::string> coefficients;
   nav::NavigateOptions o;
   bool no_prediction = false, force = false;
@@ -36,7 +37,7 @@ void run(NavigateArgs& a) {
   if (!a.out.empty() && a.coefficients.size() > 1) {
     throw_option_error("--out", "writes one trajectory: give one coefficient set");
   }
-  const auto reader = open_imu_reader(a.imu, a.format);
+  const auto reader = open_imu_reader(a.imu, a.input.format, a.input.delimited());
   const std::vector<judge::CoefficientSet> sets = judge::read_coefficient_sets(a.coefficients);
   std::optional<TrajectoryLog> ref;
   if (!a.reference.empty()) ref = read_reference_csv(a.reference);
@@ -77,7 +78,7 @@ void register_navigate(CLI::App& app) {
       "Navigate an IMU log with one or several coefficient sets (one reading of the "
       "log) and report the positioning errors with the linear model's prediction");
   sub->add_option("IMU", a->imu, "IMU log")->required()->check(CLI::ExistingFile);
-  add_enum(*sub, "--format", a->format, kImuFormatNames, "IMU log format");
+  a->input.add(*sub);
   sub->add_option("--coefficients", a->coefficients,
                   "Coefficients JSON files, comma-separated (required for raw outputs); a "
                   "recalibration result also gives its covariance")

@@ -12,6 +12,7 @@
 #include "commands.hpp"
 #include "fogcal/calib/recalibration.hpp"
 #include "fogcal/core/output_file.hpp"
+#include "input_flags.hpp"
 #include "swarm_flags.hpp"
 
 namespace fogcal::cli {
@@ -23,6 +24,7 @@ struct RecalibrateArgs {
   double lat_deg = std::nan("");
   bool strict = false, force = false;
   StaticDataOptions data;
+  InputFlags input;
   NoiseFlags noise;
   ProgressFlags progress;
   calib::RecalibrationOptions o;
@@ -33,6 +35,7 @@ void run(RecalibrateArgs& a, const CLI::App& sub) {
   if (!a.preset.empty()) a.o.preset = read_coefficients(a.preset);
   a.o.estimators.lm.noise = a.noise.options(sub);
   a.o.validate();
+  a.input.apply(a.data);
   StaticData data = load_static_data(a.file, a.data);
   if (!std::isnan(a.lat_deg)) {
     require_in_range("--lat", a.lat_deg, -90.0, 90.0);
@@ -56,9 +59,9 @@ void register_recalibrate(CLI::App& app) {
   auto* sub = app.add_subcommand(
       "recalibrate",
       "Recalibrate the 12 coefficients from multi-position static data (positions CSV, samples "
-      "CSV, PSINS log or IMU CSV); least squares with its standard deviations by default");
+      "CSV, delimited CSV, PSINS log or IMU CSV); least squares with its standard deviations by default");
   sub->add_option("FILE", a->file, "Static data file")->required()->check(CLI::ExistingFile);
-  add_static_data_options(*sub, a->data);
+  a->input.add(*sub);
   sub->add_option("--preset", a->preset,
                   "Preset coefficients JSON (the last calibration: starting point, box centre, "
                   "held gauge). Default: an ideal triad in the data's unit")

@@ -89,15 +89,4 @@ std::string RotationFlags::run(const StaticSimOptions& base, bool default_attitu
       r.samples.size(), base.rate_hz, base.seed, out, format);
 }
 
-void add_imu_input_options(CLI::App& app, ImuSamplesOptions& o) {
-  add_enum(app, "--format", o.format, kLogFormatNames, "Log format (auto: by name and content)");
-  add_enum(app, "--gyro-unit", o.gyro_unit, kGyroUnitNames,
-           "Samples CSV: unit of the gyro columns (counts: raw outputs, K in output units per "
-           "deg/h); IMU logs state their own");
-  app.add_flag("--increments", o.increments,
-               "Samples CSV: each gyro value is the increment over its sample interval");
-  add_enum(app, "--accel-unit", o.accel_unit, kAccelUnitNames,
-           "Samples CSV: unit of ax,ay,az (m/s^2 or g); IMU logs state their own");
-}
-
 }  // namespace fogcal::cli

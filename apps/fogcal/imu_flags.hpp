@@ -1,5 +1,6 @@
 // Option binding for the whole-IMU commands (calibrate, simulate static --rotations): the
-// accelerometer noise flags (one set of defaults: AccelNoiseOptions) and the input flags.
+// accelerometer noise flags (one set of defaults: AccelNoiseOptions); the input flags are in
+// input_flags.hpp.
 #pragma once
 
 #include <string>
@@ -37,8 +38,5 @@ struct RotationFlags {
                   const CLI::App& app, const std::string& noise_file, const std::string& out,
                   bool force) const;
 };
-
-/// --format, --gyro-unit, --increments, --accel-unit: how a log is read.
-void add_imu_input_options(CLI::App& app, ImuSamplesOptions& o);
 
 }  // namespace fogcal::cli

@@ -91,6 +91,7 @@ std::string read_first_line(const fs::path& path, std::size_t max_bytes) {
   const std::size_t nl = head.find('\n');
   if (nl != std::string::npos) head.resize(nl);
   if (!head.empty() && head.back() == '\r') head.pop_back();
+  if (head.rfind("\xEF\xBB\xBF", 0) == 0) head.erase(0, 3);  // a UTF-8 byte-order mark
   return head;
 }
 

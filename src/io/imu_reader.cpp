@@ -7,6 +7,7 @@
 
 #include "fogcal/core/error.hpp"
 #include "fogcal/core/input_file.hpp"
+#include "fogcal/io/delimited_csv.hpp"
 #include "io/detail/imu_readers.hpp"
 
 namespace fogcal {
@@ -83,21 +84,30 @@ class MemoryReader : public ImuReader {
 }  // namespace io::detail
 
 ImuFormat detect_imu_format(const std::filesystem::path& path) {
-  const std::string ext = path.extension().string();
-  if (ext == ".imu") return ImuFormat::psins;
-  if (ext == ".bin" || ext == ".bin64") return ImuFormat::psins_bin64;
-  if (ext == ".bin32") return ImuFormat::psins_bin32;
-  check_input_file(path);
-  const std::string first = read_first_line(path);
-  if (first.rfind("# fogcal-imu", 0) == 0) return ImuFormat::imu_csv;
-  return ImuFormat::increments;  // PSINS text is recognised by its .imu extension
+  const LogFormat f = detect_format(path);
+  if (log_format_info(f).content != LogContent::stream) {
+    throw_input_error(path.string(), 0,
+                      fmt::format("read as {} ({}): not an IMU log (a fogcal IMU CSV, a "
+                                  "delimited CSV, a PSINS log or FRD increments)",
+                                  to_string(f), log_format_info(f).summary));
+  }
+  return f;
 }
 
 std::unique_ptr<ImuReader> open_imu_reader(const std::filesystem::path& path, ImuFormat format) {
-  if (format == ImuFormat::automatic) format = detect_imu_format(path);
+  return open_imu_reader(path, format, DelimitedCsvOptions{});
+}
+
+std::unique_ptr<ImuReader> open_imu_reader(const std::filesystem::path& path, ImuFormat format,
+                                           const DelimitedCsvOptions& csv) {
+  if (format == ImuFormat::automatic) {
+    format = csv.layout_given() ? ImuFormat::csv : detect_imu_format(path);
+  }
   switch (format) {
     case ImuFormat::imu_csv:
       return io::detail::make_imu_csv_reader(path);
+    case ImuFormat::csv:
+      return open_delimited_csv(path, csv);
     case ImuFormat::psins:
       return io::detail::make_psins_text_reader(path);
     case ImuFormat::psins_bin32:
@@ -106,10 +116,15 @@ std::unique_ptr<ImuReader> open_imu_reader(const std::filesystem::path& path, Im
       return io::detail::make_psins_binary_reader(path, 8);
     case ImuFormat::increments:
       return io::detail::make_increments_reader(path);
+    case ImuFormat::positions_csv:
+    case ImuFormat::samples_csv:
     case ImuFormat::automatic:
       break;
   }
-  throw_option_error("format", "no reader for this format");
+  throw_option_error("format", fmt::format("'{}' is not an IMU log format (a stream of samples: "
+                                           "imu-csv, csv, psins, psins-bin32, psins-bin64, "
+                                           "increments)",
+                                           to_string(format)));
 }
 
 std::unique_ptr<ImuReader> memory_imu_reader(const RawImuLog& log) {
@@ -137,7 +152,12 @@ RawImuLog read_all(ImuReader& reader) {
 }
 
 RawImuLog read_imu_log(const std::filesystem::path& path, ImuFormat format) {
-  const std::unique_ptr<ImuReader> reader = open_imu_reader(path, format);
+  return read_imu_log(path, format, DelimitedCsvOptions{});
+}
+
+RawImuLog read_imu_log(const std::filesystem::path& path, ImuFormat format,
+                       const DelimitedCsvOptions& csv) {
+  const std::unique_ptr<ImuReader> reader = open_imu_reader(path, format, csv);
   return read_all(*reader);
 }
 

@@ -8,43 +8,12 @@
 #include "fogcal/core/error.hpp"
 #include "fogcal/io/imu_reader.hpp"
 #include "fogcal/io/samples_csv.hpp"
-#include "fogcal/io/static_data.hpp"
 
 namespace fogcal {
 
 namespace {
 
 constexpr double kStepTolerance = 0.25;
-
-ImuFormat imu_format_of(LogFormat f) {
-  switch (f) {
-    case LogFormat::imu_csv:
-      return ImuFormat::imu_csv;
-    case LogFormat::psins:
-      return ImuFormat::psins;
-    case LogFormat::psins_bin32:
-      return ImuFormat::psins_bin32;
-    case LogFormat::psins_bin64:
-      return ImuFormat::psins_bin64;
-    case LogFormat::increments:
-      return ImuFormat::increments;
-    case LogFormat::automatic:
-    case LogFormat::samples_csv:
-      break;
-  }
-  return ImuFormat::automatic;
-}
-
-LogFormat log_format_of(ImuFormat f) {
-  for (const auto& e : kImuFormatNames) {
-    if (e.value == f) {
-      for (const auto& l : kLogFormatNames) {
-        if (l.name == e.name) return l.value;
-      }
-    }
-  }
-  return LogFormat::automatic;
-}
 
 // The conversions of io/imu_log.hpp are one factor per unit: evaluate it once.
 double gyro_factor(const ImuHeader& h, double dt) {
@@ -67,17 +36,26 @@ void check_finite(const ImuSamples& s) {
   }
 }
 
-}  // namespace
-
-void ImuSamplesOptions::validate() const {
-  if (gyro_unit == GyroUnit::rad) {
+void check_samples_csv_units(const ImuSamplesOptions& o) {
+  if (o.gyro_unit == GyroUnit::rad) {
     throw_option_error("gyro_unit",
                        "a samples CSV holds rates (counts | deg/h | deg/s | rad/s); angle "
                        "increments: give increments with the rate's unit");
   }
-  if (accel_unit == AccelUnit::mps) {
+  if (o.accel_unit == AccelUnit::mps) {
     throw_option_error("accel_unit", "a samples CSV holds specific force: m/s^2 | g");
   }
+}
+
+}  // namespace
+
+void ImuSamplesOptions::validate() const {
+  delimited().validate();
+  if (format != LogFormat::automatic && format != LogFormat::csv) check_samples_csv_units(*this);
+}
+
+DelimitedCsvOptions ImuSamplesOptions::delimited() const {
+  return with_units(csv, gyro_unit, accel_unit, increments);
 }
 
 double nominal_interval(const std::vector<double>& t, std::string_view source) {
@@ -102,7 +80,7 @@ double nominal_interval(const std::vector<double>& t, std::string_view source) {
 }
 
 ImuSamples imu_samples_from_log(SampleLog log, const ImuSamplesOptions& o) {
-  o.validate();
+  check_samples_csv_units(o);
   ImuSamples s;
   s.source = log.source;
   s.format = std::string(enum_name(kLogFormatNames, LogFormat::samples_csv));
@@ -143,26 +121,28 @@ ImuSamples imu_samples_from_log(const RawImuLog& log) {
 
 ImuSamples load_imu_samples(const std::filesystem::path& path, const ImuSamplesOptions& o) {
   o.validate();
-  LogFormat format = o.format;
-  if (format == LogFormat::automatic) {
-    switch (detect_static_data_kind(path)) {
-      case StaticDataKind::positions_csv:
-        throw_input_error(path.string(), 1,
-                          "a positions CSV holds position means, not samples: calibration "
-                          "integrates the rotations between dwells and needs the raw log (a "
-                          "samples CSV t,Ngx,Ngy,Ngz,ax,ay,az or an IMU log); `fogcal "
-                          "recalibrate` takes position means");
-      case StaticDataKind::samples_csv:
-        format = LogFormat::samples_csv;
-        break;
-      case StaticDataKind::imu_log:
-        format = log_format_of(detect_imu_format(path));
-        break;
-    }
+  const LogFormat format = resolve_format(path, o.format, o.csv.layout_given());
+  ImuSamples s;
+  switch (log_format_info(format).content) {
+    case LogContent::positions:
+      throw_input_error(path.string(), 1,
+                        "a positions CSV holds position means, not samples: calibration "
+                        "integrates the rotations between dwells and needs the raw log (a "
+                        "samples CSV t,Ngx,Ngy,Ngz,ax,ay,az or an IMU log); `fogcal "
+                        "recalibrate` takes position means");
+    case LogContent::samples:
+      return imu_samples_from_log(read_samples_csv(path), o);
+    case LogContent::stream:
+      if (format == LogFormat::csv) {
+        DelimitedLog d = read_delimited_csv(path, o.delimited());
+        s = imu_samples_from_log(d.log);
+        s.labels = std::move(d.labels);
+      } else {
+        s = imu_samples_from_log(read_imu_log(path, format));
+      }
+      break;
   }
-  if (format == LogFormat::samples_csv) return imu_samples_from_log(read_samples_csv(path), o);
-  ImuSamples s = imu_samples_from_log(read_imu_log(path, imu_format_of(format)));
-  s.format = std::string(enum_name(kLogFormatNames, format));
+  s.format = std::string(to_string(format));
   return s;
 }
 

@@ -17,34 +17,23 @@ namespace fogcal {
 void StaticDataOptions::validate() const {
   segments.validate();
   if (min_positions < 1) throw_option_error("min_positions", "must be at least 1");
-  if (unit == GyroUnit::rad) {
-    throw_option_error("gyro_unit",
-                       "static data are rates or counts: counts | deg/h | deg/s | "
-                       "rad/s (angle increments: give --increments with counts)");
-  }
+  delimited().validate();  // 'rad' is refused once the format is known (load_static_data)
+}
+
+DelimitedCsvOptions StaticDataOptions::delimited() const {
+  return with_units(csv, unit, accel_unit, increments);
 }
 
 StaticDataKind detect_static_data_kind(const std::filesystem::path& path) {
-  const std::string ext = path.extension().string();
-  if (ext == ".imu" || ext == ".bin" || ext == ".bin32" || ext == ".bin64") {
-    return StaticDataKind::imu_log;
-  }
-  io::detail::LineScanner scan(path, 1u << 16);
-  std::string_view line;
-  while (scan.next(line)) {
-    if (line.rfind("# fogcal-imu", 0) == 0) return StaticDataKind::imu_log;
-    if (line.empty() || line[0] == '#') continue;
-    if (line.rfind("position,", 0) == 0 || line.find(",dwell_s") != std::string::npos) {
+  switch (log_format_info(detect_format(path)).content) {
+    case LogContent::positions:
       return StaticDataKind::positions_csv;
-    }
-    if (line.rfind("t,", 0) == 0) return StaticDataKind::samples_csv;
-    if (line[0] == '%') return StaticDataKind::imu_log;
-    break;
+    case LogContent::samples:
+      return StaticDataKind::samples_csv;
+    case LogContent::stream:
+      break;
   }
-  throw_input_error(path.string(), 1,
-                    "unrecognised format: expected a positions CSV (header position,dwell_s,Ngx,"
-                    "Ngy,Ngz), a samples CSV (header t,Ngx,Ngy,Ngz), a fogcal IMU CSV or a PSINS "
-                    "log (.imu, .bin)");
+  return StaticDataKind::imu_log;
 }
 
 namespace {
@@ -73,12 +62,18 @@ StaticData load_static_data(const std::filesystem::path& path, const StaticDataO
   StaticData d;
   d.source = path.string();
   d.unit = o.unit;
-  switch (detect_static_data_kind(path)) {
-    case StaticDataKind::positions_csv:
+  const LogFormat format = resolve_format(path, o.format, o.csv.layout_given());
+  if (format != LogFormat::csv && o.unit == GyroUnit::rad) {
+    throw_option_error("gyro_unit",
+                       "static data are rates or counts: counts | deg/h | deg/s | "
+                       "rad/s (angle increments: give --increments with counts)");
+  }
+  switch (log_format_info(format).content) {
+    case LogContent::positions:
       if (o.increments) throw_option_error("increments", "a positions CSV holds mean rates");
       d.positions = read_positions_csv(path);
       break;
-    case StaticDataKind::samples_csv: {
+    case LogContent::samples: {
       SampleLog s = read_samples_csv(path);
       if (o.increments) {
         // Increment over each sample interval -> rate.
@@ -90,9 +85,17 @@ StaticData load_static_data(const std::filesystem::path& path, const StaticDataO
       d.positions = positions_from_samples(s, o.segments);
       break;
     }
-    case StaticDataKind::imu_log: {
-      const RawImuLog imu = read_imu_log(path);
+    case LogContent::stream: {
       GyroUnit unit = GyroUnit::counts;
+      if (format == LogFormat::csv) {
+        DelimitedLog log = read_delimited_csv(path, o.delimited());
+        SampleLog s = samples_of(log.log, unit);
+        s.position = std::move(log.labels);
+        d.positions = positions_from_samples(s, o.segments);
+        d.unit = unit;
+        break;
+      }
+      const RawImuLog imu = read_imu_log(path, format);
       d.positions = positions_from_samples(samples_of(imu, unit), o.segments);
       if (o.unit != GyroUnit::counts && o.unit != unit) {
         throw_option_error("gyro_unit",

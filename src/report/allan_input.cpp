@@ -20,31 +20,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr std::string_view kSamplesCsv = "samples-csv";
 constexpr std::string_view kOutputUnitsNote =
     "gyro outputs are raw counts and no --coefficients were given: the gyro Allan deviation and "
     "its N, B, K are in output units (per sample rate), not deg/h; deg/h figures need the scale "
     "factors (--coefficients C.json)";
-
-// The first line that is not blank and not a '#' comment.
-std::string first_data_line(const fs::path& path) {
-  check_input_file(path);
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw_input_error(path.string(), 0, "no such file or not readable");
-  std::string line;
-  for (int i = 0; i < 1000 && std::getline(in, line); ++i) {
-    const std::size_t first = line.find_first_not_of(" \t\r");
-    if (first == std::string::npos || line[first] == '#') continue;
-    return line.substr(first);
-  }
-  return "";
-}
-
-bool looks_like_samples_csv(const fs::path& path) {
-  const std::string ext = path.extension().string();
-  if (ext == ".imu" || ext == ".bin" || ext == ".bin32" || ext == ".bin64") return false;
-  return first_data_line(path).rfind("t,Ngx", 0) == 0;
-}
 
 // An upper bound of the number of samples, to reserve the series once: exact for the binary
 // formats (records of 7 values), the line count for text (header and comment lines included).
@@ -145,8 +124,15 @@ void select_axes(AllanInput& in, const AllanInputOptions& o) {
 void read_samples(const fs::path& path, const AllanInputOptions& o, AllanInput& in) {
   SampleLog log = read_samples_csv(path);
   in.source = log.source;
-  in.format = std::string(kSamplesCsv);
-  in.raw_gyro_unit = "output units";
+  in.format = std::string(to_string(LogFormat::samples_csv));
+  if (o.gyro_unit == GyroUnit::rad || o.accel_unit == AccelUnit::mps) {
+    throw_option_error(o.gyro_unit == GyroUnit::rad ? "--gyro-unit" : "--accel-unit",
+                       "a samples CSV holds rates (increments: --increments with the rate's "
+                       "unit)");
+  }
+  const bool counts = o.gyro_unit == GyroUnit::counts;
+  in.raw_gyro_unit = counts ? "output units" : std::string(to_string(o.gyro_unit));
+  if (o.increments) in.raw_gyro_unit += " increments";
   in.has_accel = log.accel.has_value();
   select_axes(in, o);
   // Nominal interval: the median time step (the uniform-step check then finds any gap).
@@ -157,27 +143,34 @@ void read_samples(const fs::path& path, const AllanInputOptions& o, AllanInput& 
                    steps.end());
   in.dt_s = steps[steps.size() / 2];
   std::vector<double>().swap(steps);
-  in.gyro_dph = o.coefficients.has_value();
+  in.gyro_dph = !counts || o.coefficients.has_value();
   in.compensated = o.coefficients.has_value();
+  // The declared units as a header: the conversions the IMU logs get.
+  ImuHeader h;
+  h.gyro_unit = o.gyro_unit;
+  h.accel_unit = o.accel_unit;
+  const double per_sample = o.increments ? 1.0 / in.dt_s : 1.0;
   SeriesBuilder b(in, o, axes_to_read(in.analysed));
   b.reserve(log.size());
   for (std::size_t k = 0; k < log.size(); ++k) {
     const auto r = static_cast<Eigen::Index>(k);
-    Eigen::Vector3d w = log.N.row(r).transpose();
+    Eigen::Vector3d w =
+        gyro_model_rate(h, Eigen::Vector3d(log.N.row(r).transpose()), in.dt_s) * per_sample;
     if (o.coefficients) w = compensate(*o.coefficients, w);
     const Eigen::Vector3d a =
-        log.accel ? Eigen::Vector3d(log.accel->row(r).transpose()) : Eigen::Vector3d::Zero();
+        log.accel ? Eigen::Vector3d(accel_increment_mps(h, log.accel->row(r).transpose(), 1.0))
+                  : Eigen::Vector3d::Zero();
     b.add(k, log.t_s[k], w, a);
   }
 }
 
-void read_imu(const fs::path& path, ImuFormat format, const AllanInputOptions& o, AllanInput& in,
+void read_imu(const fs::path& path, LogFormat format, const AllanInputOptions& o, AllanInput& in,
               const std::function<void(double)>& progress) {
-  if (format == ImuFormat::automatic) format = detect_imu_format(path);
-  const std::unique_ptr<ImuReader> reader = open_imu_reader(path, format);
+  const std::unique_ptr<ImuReader> reader =
+      open_imu_reader(path, format, with_units(o.csv, o.gyro_unit, o.accel_unit, o.increments));
   const ImuHeader& h = reader->header();
   in.source = h.source;
-  in.format = std::string(enum_name(kImuFormatNames, format));
+  in.format = std::string(to_string(format));
   in.raw_gyro_unit = std::string(to_string(h.gyro_unit));
   if (h.kind == ImuKind::increment) in.raw_gyro_unit += " increments";
   in.has_accel = h.has_accel;
@@ -207,14 +200,11 @@ void read_imu(const fs::path& path, ImuFormat format, const AllanInputOptions& o
 
 }  // namespace
 
-std::string allan_format_choices() {
-  return enum_choices(kImuFormatNames) + " | " + std::string(kSamplesCsv);
-}
-
 void AllanInputOptions::validate() const {
-  bool known = format == kSamplesCsv;
-  for (const auto& e : kImuFormatNames) known |= format == e.name;
-  if (!known) throw_unknown_name("--format", format, allan_format_choices());
+  if (format == LogFormat::positions_csv) {
+    throw_option_error("--format", "a positions CSV holds means; the Allan deviation needs a log");
+  }
+  csv.validate();
   if (std::isnan(start_s) || std::isnan(end_s) || !(end_s > start_s)) {
     throw_option_error("allan.start_s",
                        fmt::format("the window [{}, {}] s is empty", start_s, end_s));
@@ -250,10 +240,18 @@ AllanInput read_allan_input(const fs::path& path, const AllanInputOptions& o,
   AllanInput in;
   in.source = path.string();
   in.coefficients_source = o.coefficients_source;
-  if (o.format == kSamplesCsv || (o.format == "auto" && looks_like_samples_csv(path))) {
-    read_samples(path, o, in);
-  } else {
-    read_imu(path, parse_enum(kImuFormatNames, o.format, "--format"), o, in, progress);
+  const LogFormat format = resolve_format(path, o.format, o.csv.layout_given());
+  switch (log_format_info(format).content) {
+    case LogContent::positions:
+      throw_input_error(in.source, 0,
+                        "a positions CSV holds position means; the Allan deviation needs the "
+                        "samples (a log)");
+    case LogContent::samples:
+      read_samples(path, o, in);
+      break;
+    case LogContent::stream:
+      read_imu(path, format, o, in, progress);
+      break;
   }
   in.duration_s = static_cast<double>(in.samples) * in.dt_s;
   if (in.samples == 0) {

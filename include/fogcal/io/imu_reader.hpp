@@ -7,8 +7,10 @@
 ///   psins-bin32/64   PSINS binary logs: records of 7 little-endian float32 / float64,
 ///                    gyro increments (rad) x3, accelerometer increments (m/s) x3, time (s)
 ///   increments       FRD text increments (io/increments_text.hpp)
+///   csv              delimited text with a column map (io/delimited_csv.hpp)
 ///
-/// `open_imu_reader` picks the format from the name and the first line unless one is given.
+/// `open_imu_reader` picks the format by io/log_format.hpp's `detect_format` unless one is
+/// given (a delimited layout given in `csv` implies `csv`).
 /// Readers check what they read as they go (time steps, field counts, finite values) and throw
 /// InputError naming file:line (binary: the record) at the first fault.
 #pragma once
@@ -23,16 +25,14 @@
 
 #include "fogcal/core/enum_names.hpp"
 #include "fogcal/io/imu_log.hpp"
+#include "fogcal/io/log_format.hpp"
 
 namespace fogcal {
 
-enum class ImuFormat { automatic, imu_csv, psins, psins_bin32, psins_bin64, increments };
-inline constexpr EnumTable<ImuFormat, 6> kImuFormatNames{{{ImuFormat::automatic, "auto"},
-                                                          {ImuFormat::imu_csv, "imu-csv"},
-                                                          {ImuFormat::psins, "psins"},
-                                                          {ImuFormat::psins_bin32, "psins-bin32"},
-                                                          {ImuFormat::psins_bin64, "psins-bin64"},
-                                                          {ImuFormat::increments, "increments"}}};
+/// The stream formats are those of the format table whose content is `stream`.
+using ImuFormat = LogFormat;
+
+struct DelimitedCsvOptions;
 
 /// A block of consecutive samples in the header's units (column k = sample k of the block).
 struct ImuChunk {
@@ -61,16 +61,22 @@ class ImuReader {
   std::size_t samples_ = 0;
 };
 
-/// The format of a file: by extension (.imu psins, .bin/.bin64 psins-bin64, .bin32
-/// psins-bin32), else by content (the `# fogcal-imu` line: imu-csv; otherwise increments).
+/// The format of an IMU log: detect_format (io/log_format.hpp), InputError naming the file
+/// when that is not a stream format (a positions or samples CSV).
 ImuFormat detect_imu_format(const std::filesystem::path& path);
-/// Opens a reader (format `automatic`: detect_imu_format).
+/// Opens a reader (format `automatic`: `csv` when `csv` gives a layout, else
+/// detect_imu_format); `csv` is the layout and units of a delimited log (default: from its
+/// header, rates in counts and m/s^2).
 std::unique_ptr<ImuReader> open_imu_reader(const std::filesystem::path& path,
                                            ImuFormat format = ImuFormat::automatic);
+std::unique_ptr<ImuReader> open_imu_reader(const std::filesystem::path& path, ImuFormat format,
+                                           const DelimitedCsvOptions& csv);
 /// A reader over a log in memory (not owned: `log` must outlive the reader).
 std::unique_ptr<ImuReader> memory_imu_reader(const RawImuLog& log);
 /// Reads a whole log.
 RawImuLog read_imu_log(const std::filesystem::path& path, ImuFormat format = ImuFormat::automatic);
+RawImuLog read_imu_log(const std::filesystem::path& path, ImuFormat format,
+                       const DelimitedCsvOptions& csv);
 /// Drains a reader into memory.
 RawImuLog read_all(ImuReader& reader);
 

@@ -4,9 +4,10 @@
 /// as a specific force in m/s^2, whatever the file's format.
 ///
 /// Sources: the samples CSV (io/samples_csv.hpp, `t,Ngx,Ngy,Ngz[,ax,ay,az][,position]`, gyro in
-/// a declared unit, accelerometers in m/s^2 or g) and every IMU log of io/imu_reader.hpp (fogcal
-/// IMU CSV, PSINS text, PSINS binary float32/float64, FRD increments), whose headers state their
-/// units. A positions CSV holds no samples and is refused.
+/// a declared unit, accelerometers in m/s^2 or g), a delimited CSV (io/delimited_csv.hpp, units
+/// declared, position labels kept) and every IMU log of io/imu_reader.hpp (fogcal IMU CSV,
+/// PSINS text, PSINS binary float32/float64, FRD increments), whose headers state their units.
+/// A positions CSV holds no samples and is refused.
 ///
 /// Conversions of sample k with the nominal interval dt:
 ///   gyro   gyro_model_rate(header, g_k, dt) (io/imu_log.hpp): output units for raw counts,
@@ -27,39 +28,30 @@
 
 #include "fogcal/core/enum_names.hpp"
 #include "fogcal/geo/geodetic.hpp"
+#include "fogcal/io/delimited_csv.hpp"
 #include "fogcal/io/imu_log.hpp"
+#include "fogcal/io/log_format.hpp"
 #include "fogcal/io/samples.hpp"
 #include "fogcal/model/static_positions.hpp"
 
 namespace fogcal {
 
-/// The formats `calibrate` reads: the samples CSV and every IMU log format.
-enum class LogFormat {
-  automatic,
-  samples_csv,
-  imu_csv,
-  psins,
-  psins_bin32,
-  psins_bin64,
-  increments
-};
-inline constexpr EnumTable<LogFormat, 7> kLogFormatNames{{{LogFormat::automatic, "auto"},
-                                                          {LogFormat::samples_csv, "samples-csv"},
-                                                          {LogFormat::imu_csv, "imu-csv"},
-                                                          {LogFormat::psins, "psins"},
-                                                          {LogFormat::psins_bin32, "psins-bin32"},
-                                                          {LogFormat::psins_bin64, "psins-bin64"},
-                                                          {LogFormat::increments, "increments"}}};
-
 struct ImuSamplesOptions {
-  LogFormat format = LogFormat::automatic;  ///< auto: by extension and first line
-  /// Samples CSV: the unit of the gyro columns (IMU logs state their own).
+  /// auto: `csv` when `csv` gives a layout, else detect_format (io/log_format.hpp)
+  LogFormat format = LogFormat::automatic;
+  /// Samples CSV and delimited CSV: the unit of the gyro columns (IMU logs state their own).
   GyroUnit gyro_unit = GyroUnit::counts;
   /// Samples CSV: each gyro value is the increment over its sample interval, not a rate.
+  /// Delimited CSV: every sensor column is an increment (gyro counts|rad, accel m/s).
   bool increments = false;
   /// Samples CSV: the unit of the ax,ay,az columns, m/s^2 or g (IMU logs state their own).
   AccelUnit accel_unit = AccelUnit::mps2;
+  /// Delimited CSV: the layout (columns, delimiter, rows, time); its unit fields are ignored,
+  /// the three above apply (delimited()).
+  DelimitedCsvOptions csv;
   void validate() const;  ///< OptionError naming the field
+  /// `csv` with the units above.
+  DelimitedCsvOptions delimited() const;
 };
 
 struct ImuSamples {

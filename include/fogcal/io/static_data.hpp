@@ -1,6 +1,6 @@
 /// @file
 /// Turns any supported input into multi-position static data: a positions CSV is read as is;
-/// a samples CSV or an IMU log (PSINS text/binary, IMU CSV) is split into static positions (by
+/// a samples CSV, a delimited CSV or an IMU log (PSINS text/binary, IMU CSV) is split into static positions (by
 /// its `position` labels or, without labels, by automatic static-segment detection) and
 /// robustly averaged.
 ///
@@ -14,7 +14,9 @@
 #include <filesystem>
 #include <string>
 
+#include "fogcal/io/delimited_csv.hpp"
 #include "fogcal/io/imu_log.hpp"
+#include "fogcal/io/log_format.hpp"
 #include "fogcal/io/samples.hpp"
 #include "fogcal/io/static_segments.hpp"
 #include "fogcal/model/static_positions.hpp"
@@ -36,11 +38,20 @@ struct StaticDataOptions {
   /// The unit of the gyro outputs of a positions or samples CSV (IMU logs state their own).
   GyroUnit unit = GyroUnit::counts;
   /// Samples CSV: each gyro value is the increment over its sample interval, not a rate.
+  /// Delimited CSV: every sensor column is an increment.
   bool increments = false;
+  /// auto: `csv` when `csv` gives a layout, else detect_format (io/log_format.hpp)
+  LogFormat format = LogFormat::automatic;
+  /// Delimited CSV: the accelerometer unit (its columns only check the units at rest).
+  AccelUnit accel_unit = AccelUnit::mps2;
+  /// Delimited CSV: the layout; its unit fields are ignored, the ones above apply.
+  DelimitedCsvOptions csv;
   void validate() const;  ///< OptionError naming the field
+  /// `csv` with the units above.
+  DelimitedCsvOptions delimited() const;
 };
 
-/// Detects the kind from the extension (.imu, .bin) and the first line.
+/// The kind of a file's format (detect_format, io/log_format.hpp).
 StaticDataKind detect_static_data_kind(const std::filesystem::path& path);
 
 StaticData load_static_data(const std::filesystem::path& path,

@@ -2,8 +2,9 @@
 /// The input of an Allan analysis (`fogcal allan`): a static IMU log turned into one uniformly
 /// sampled rate series per sensor axis, in the unit the noise figures are stated in.
 ///
-/// Sources: every IMU log format of io/imu_reader.hpp (read as a stream) and the samples CSV of
-/// io/samples_csv.hpp (read whole by its reader; `t,Ngx,Ngy,Ngz[,ax,ay,az]`).
+/// Sources: every IMU log format of io/imu_reader.hpp (read as a stream; the delimited CSV of
+/// io/delimited_csv.hpp among them) and the samples CSV of io/samples_csv.hpp (read whole by
+/// its reader; `t,Ngx,Ngy,Ngz[,ax,ay,az]`, gyro in the declared `gyro_unit`).
 ///
 /// Rates (sample k with the log's nominal interval dt):
 ///   gyro   w_k = gyro_model_rate(header, g_k, dt) (io/imu_log.hpp): deg/h for physical units
@@ -38,6 +39,8 @@
 #include <vector>
 
 #include "fogcal/core/enum_names.hpp"
+#include "fogcal/io/delimited_csv.hpp"
+#include "fogcal/io/log_format.hpp"
 #include "fogcal/model/coefficients.hpp"
 
 namespace fogcal::report {
@@ -58,14 +61,19 @@ inline bool is_gyro(AllanAxis a) {
   return static_cast<int>(a) < 3;
 }
 
-/// The format names the Allan input takes: "auto", every name of kImuFormatNames, and
-/// "samples-csv".
-std::string allan_format_choices();
-
 struct AllanInputOptions {
-  /// "auto" (samples CSV when the first data line is its header `t,Ngx,...`, else
-  /// detect_imu_format), a kImuFormatNames name, or "samples-csv".
-  std::string format = "auto";
+  /// auto: `csv` when `csv` gives a layout, else detect_format (io/log_format.hpp); any
+  /// format with samples (not a positions CSV).
+  LogFormat format = LogFormat::automatic;
+  /// Samples CSV and delimited CSV: the unit of the gyro columns (IMU logs state their own);
+  /// physical units give deg/h series without coefficients.
+  GyroUnit gyro_unit = GyroUnit::counts;
+  /// Samples CSV: gyro values are increments; delimited CSV: every sensor column is.
+  bool increments = false;
+  /// Samples CSV and delimited CSV: the unit of the accelerometer columns.
+  AccelUnit accel_unit = AccelUnit::mps2;
+  /// Delimited CSV: the layout; its unit fields are ignored, the ones above apply.
+  DelimitedCsvOptions csv;
   /// Compensates the gyro outputs with the FOG model (see the file comment).
   std::optional<Coefficients> coefficients;
   std::string coefficients_source;  ///< the coefficients file, for the report
@@ -85,7 +93,7 @@ struct AllanInputOptions {
 
 struct AllanInput {
   std::string source;  ///< the file
-  std::string format;  ///< the format read (a name of allan_format_choices)
+  std::string format;  ///< the format read (a name of kLogFormatNames)
   std::size_t samples = 0;
   double dt_s = 0.0;
   double t_begin_s = 0.0;  ///< start of the first sample's interval (log time)

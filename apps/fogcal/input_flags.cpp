@@ -1,0 +1,67 @@
+#include "input_flags.hpp"
+
+#include <string>
+
+#include "cli_options.hpp"
+
+namespace fogcal::cli {
+
+void InputFlags::add(CLI::App& app) {
+  add_enum(app, "--format", format, kLogFormatNames,
+           "Input format (auto: by extension and first line; docs/formats.md)");
+  app.add_option("--columns", csv.columns,
+                 "csv: column map in file order, e.g. t,gx,gy,gz,ax,ay,az ('-' skips a column; "
+                 "also temp, position); needed for a file without header (default: from its "
+                 "header names)");
+  add_enum(app, "--delimiter", csv.delimiter, kCsvDelimiterNames,
+           "csv: field delimiter (auto: ';' ',' or tab as found in the first line, else spaces)");
+  app.add_option("--skip-rows", csv.skip_rows, "csv: lines to drop before the header / data")
+      ->capture_default_str();
+  app.add_option_function<std::string>(
+         "--time-unit",
+         [this](const std::string& s) { csv.time_unit = parse_enum(kTimeUnitNames, s, "--time-unit"); },
+         "csv: unit of the time column (default s, checked for plausibility)")
+      ->check(CLI::IsMember(enum_names(kTimeUnitNames)));
+  app.add_option("--rate", csv.rate_hz, "csv without a time column: the sample rate, Hz");
+  add_enum(app, "--gyro-unit", gyro_unit, kGyroUnitNames,
+           "Samples/positions CSV and csv: unit of the gyro columns (counts: raw outputs, K in "
+           "output units per deg/h); IMU logs state their own");
+  add_enum(app, "--accel-unit", accel_unit, kAccelUnitNames,
+           "Samples CSV and csv: unit of the accelerometer columns (m/s^2 or g; m/s with "
+           "--increments for csv); IMU logs state their own");
+  app.add_flag("--increments", increments,
+               "Samples CSV: each gyro value is the increment over its sample interval; csv: "
+               "every sensor column is (gyro counts or rad, accelerometer m/s)");
+}
+
+DelimitedCsvOptions InputFlags::delimited() const {
+  return with_units(csv, gyro_unit, accel_unit, increments);
+}
+
+ImuSamplesOptions InputFlags::imu_samples() const {
+  ImuSamplesOptions o;
+  o.format = format;
+  o.gyro_unit = gyro_unit;
+  o.accel_unit = accel_unit;
+  o.increments = increments;
+  o.csv = csv;
+  return o;
+}
+
+void InputFlags::apply(StaticDataOptions& o) const {
+  o.format = format;
+  o.unit = gyro_unit;
+  o.accel_unit = accel_unit;
+  o.increments = increments;
+  o.csv = csv;
+}
+
+void InputFlags::apply(report::AllanInputOptions& o) const {
+  o.format = format;
+  o.gyro_unit = gyro_unit;
+  o.accel_unit = accel_unit;
+  o.increments = increments;
+  o.csv = csv;
+}
+
+}  // namespace fogcal::cli
