@@ -21,6 +21,9 @@ namespace {
 constexpr std::size_t kCsvLookahead = 4096;
 constexpr std::size_t kCsvStaticRows = 512;
 constexpr std::size_t kCsvMinCheckRows = 100;
+// Largest sensor value and temperature read: beyond, what is computed from them overflows.
+constexpr double kCsvMaxSensor = 1e12;
+constexpr double kCsvMaxTempC = 1000.0;
 
 struct CsvNameRule {
   std::string_view name;
@@ -333,22 +336,28 @@ class DelimitedCsvReader : public ImuReader {
                                 what_[static_cast<std::size_t>(roles_.t)], t, t_));
     }
     t_ = t;
-    for (int k = 0; k < 3; ++k) g_[k] = number(roles_.g[static_cast<std::size_t>(k)]);
+    for (int k = 0; k < 3; ++k) {
+      g_[k] = number(roles_.g[static_cast<std::size_t>(k)], kCsvMaxSensor);
+    }
     if (roles_.has_accel()) {
-      for (int k = 0; k < 3; ++k) a_[k] = number(roles_.a[static_cast<std::size_t>(k)]);
+      for (int k = 0; k < 3; ++k) {
+        a_[k] = number(roles_.a[static_cast<std::size_t>(k)], kCsvMaxSensor);
+      }
     }
-    if (o_.keep_labels) {
-      if (roles_.position >= 0) labels_.emplace_back(field(roles_.position));
-      if (roles_.temp >= 0) temps_.push_back(number(roles_.temp));
-    } else if (roles_.temp >= 0) {
-      (void)number(roles_.temp);  // checked all the same
+    if (roles_.temp >= 0) {
+      const double temp = number(roles_.temp, kCsvMaxTempC);  // checked even when not kept
+      if (o_.keep_labels) temps_.push_back(temp);
     }
+    if (o_.keep_labels && roles_.position >= 0) labels_.emplace_back(field(roles_.position));
     ++rows_;
     return true;
   }
 
   std::string_view field(int c) const { return fields_[static_cast<std::size_t>(c)]; }
   double number(int c) const { return scan_.number(field(c), what_[static_cast<std::size_t>(c)]); }
+  double number(int c, double max_abs) const {
+    return scan_.number(field(c), what_[static_cast<std::size_t>(c)], max_abs);
+  }
 
   // Reads the first rows ahead: the nominal interval for the header, and the usual mistakes.
   void lookahead() {

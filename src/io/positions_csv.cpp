@@ -10,6 +10,16 @@
 
 namespace fogcal {
 
+namespace {
+
+// Beyond these a mean output, a time or an angle is not a measurement, and the norms and
+// residuals computed from it overflow (a 1e308 output made `inspect` print "norm": null).
+constexpr double kMaxPositionOutput = 1e12;
+constexpr double kMaxPositionTime = 1e10;  // s, ~300 years
+constexpr double kMaxPositionAngle = 1e4;  // deg
+
+}  // namespace
+
 StaticPositions read_positions_csv(const std::filesystem::path& path) {
   io::detail::CsvReader t(path, {"position", "dwell_s", "Ngx", "Ngy", "Ngz"},
                           {"start_s", "roll_deg", "pitch_deg", "yaw_deg"});
@@ -28,14 +38,17 @@ StaticPositions read_positions_csv(const std::filesystem::path& path) {
     if (label.empty()) t.fail("column 'position': empty label");
     if (!seen.emplace(label).second) t.fail(fmt::format("position '{}' appears twice", label));
     p.labels.emplace_back(label);
-    const double dwell = t.number(c_dwell);
+    const double dwell = t.number(c_dwell, kMaxPositionTime);
     if (!(dwell > 0.0))
       t.fail_at(c_dwell, fmt::format("column 'dwell_s': must be > 0, got {}", dwell));
     p.dwell_s.push_back(dwell);
-    if (c_start >= 0) p.start_s.push_back(t.number(c_start));
-    n.emplace_back(t.number(c_n[0]), t.number(c_n[1]), t.number(c_n[2]));
+    if (c_start >= 0) p.start_s.push_back(t.number(c_start, kMaxPositionTime));
+    n.emplace_back(t.number(c_n[0], kMaxPositionOutput), t.number(c_n[1], kMaxPositionOutput),
+                   t.number(c_n[2], kMaxPositionOutput));
     if (p.attitudes) {
-      p.attitudes->push_back({t.number(c_att[0]), t.number(c_att[1]), t.number(c_att[2])});
+      p.attitudes->push_back({t.number(c_att[0], kMaxPositionAngle),
+                              t.number(c_att[1], kMaxPositionAngle),
+                              t.number(c_att[2], kMaxPositionAngle)});
     }
   }
   if (t.rows() == 0) t.fail("header but no data rows");

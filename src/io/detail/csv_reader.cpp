@@ -78,4 +78,8 @@ double CsvReader::number(int c) const {
   return scanner_.number(field(c), what_[static_cast<std::size_t>(c)]);
 }
 
+double CsvReader::number(int c, double max_abs) const {
+  return scanner_.number(field(c), what_[static_cast<std::size_t>(c)], max_abs);
+}
+
 }  // namespace fogcal::io::detail

@@ -33,6 +33,8 @@ class CsvReader {
   std::string_view field(int c) const { return fields_[static_cast<std::size_t>(c)]; }
   /// Field `c` as a finite double (InputError file:line:column naming the column otherwise).
   double number(int c) const;
+  /// Field `c` as a finite double with |value| <= max_abs (InputError otherwise).
+  double number(int c, double max_abs) const;
   long line_number() const { return scanner_.line_number(); }
   std::size_t rows() const { return rows_; }
   const std::string& source() const { return scanner_.source(); }

@@ -166,4 +166,13 @@ double LineScanner::number(std::string_view token, std::string_view what) const 
   return v;
 }
 
+double LineScanner::number(std::string_view token, std::string_view what, double max_abs) const {
+  const double v = number(token, what);
+  if (std::abs(v) > max_abs) {
+    fail_at(token, fmt::format("{}{} is out of range (|value| > {:g})",
+                               what.empty() ? "" : fmt::format("{}: ", what), v, max_abs));
+  }
+  return v;
+}
+
 }  // namespace fogcal::io::detail

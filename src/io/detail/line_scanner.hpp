@@ -59,6 +59,9 @@ class LineScanner {
   /// `token` (a view into the line last returned) as a finite double, else InputError
   /// "file:line:column: <what> expected a finite number, got '...'".
   double number(std::string_view token, std::string_view what) const;
+  /// As number(), and |value| <= max_abs, else InputError "...: out of range: |v| > max_abs"
+  /// (a value that overflows what is computed from it, e.g. a norm, is refused here).
+  double number(std::string_view token, std::string_view what, double max_abs) const;
 
  private:
   bool refill();

@@ -1,0 +1,212 @@
+// Bring your own CSV, end to end: one simulated hand-rotated experiment (`fogcal simulate static
+// --samples --rotations`) rewritten the way vendors and lab scripts write logs gives the same
+// calibration as the canonical samples CSV: reordered columns with vendor names and extra
+// columns; semicolons, no header and a preamble with --columns and --skip-rows; times in ms
+// with --time-unit ms; gyro rates in deg/s with --gyro-unit. recalibrate, inspect and allan
+// read the layouts too; the usual mistakes are refused saying what to give.
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "cli_test_util.hpp"
+
+namespace fogcal::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+using Row = std::vector<std::string>;  // t,Ngx,Ngy,Ngz,ax,ay,az,position
+
+// The simulated experiment (24 dwells of 40 s at 50 Hz) as rows of the canonical samples CSV.
+struct Experiment {
+  fs::path dir = cli_scratch("csv_layouts");
+  fs::path canonical = dir / "rot.csv";
+  std::vector<Row> rows;
+
+  Experiment() {
+    const CliRun r = run_cli("simulate static --samples --rotations --dwell 40 --rate 50 --seed 11 "
+                             "--out " +
+                             canonical.string());
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    std::ifstream in(canonical);
+    std::string line;
+    std::getline(in, line);
+    EXPECT_EQ(line, "t,Ngx,Ngy,Ngz,ax,ay,az,position");
+    while (std::getline(in, line)) {
+      Row row;
+      std::stringstream ss(line);
+      for (std::string f; std::getline(ss, f, ',');) row.push_back(f);
+      EXPECT_EQ(row.size(), 8u) << line;
+      rows.push_back(row);
+    }
+  }
+  static const Experiment& get() {
+    static const Experiment e;
+    return e;
+  }
+  // Writes a layout: `header` (may be empty), then one line per row made by `line`.
+  fs::path write(const std::string& name, const std::string& header,
+                 const std::function<std::string(const Row&)>& line) const {
+    const fs::path p = dir / name;
+    std::ofstream out(p);
+    out << header;
+    for (const Row& r : rows) out << line(r) << '\n';
+    return p;
+  }
+};
+
+std::string g17(double v) {
+  return fmt::format("{:.17g}", v);
+}
+
+nlohmann::json run_json(const std::string& command, const fs::path& file,
+                        const std::string& flags) {
+  const fs::path json = file.string() + "." + command + ".json";
+  fs::remove(json);
+  const CliRun r =
+      run_cli(command + " " + file.string() + " " + flags + " --json " + json.string());
+  EXPECT_EQ(r.exit_code, 0) << command << " " << file << " " << flags << "\n" << r.output;
+  if (r.exit_code != 0) return {};
+  return read_json(json);
+}
+
+// The largest relative difference between the coefficient objects a[key] and b[key] (every
+// key of a's objects), recorded for the report.
+double max_relative_difference(const nlohmann::json& a, const nlohmann::json& b,
+                               const std::vector<std::string>& keys) {
+  double worst = 0.0;
+  for (const std::string& key : keys) {
+    for (const auto& [name, value] : a.at(key).items()) {
+      const double x = value.get<double>(), y = b.at(key).at(name).get<double>();
+      const double rel = x == y ? 0.0 : std::abs(x - y) / std::max(std::abs(x), 1e-300);
+      worst = std::max(worst, rel);
+    }
+  }
+  return worst;
+}
+
+void expect_same_calibration(const nlohmann::json& a, const nlohmann::json& b,
+                             const std::string& layout) {
+  ASSERT_FALSE(a.empty() || b.empty()) << layout;
+  const double d = max_relative_difference(a, b, {"gyro", "accel"});
+  ::testing::Test::RecordProperty("max_relative_difference_" + layout, g17(d));
+  EXPECT_LE(d, 1e-9) << layout;
+  EXPECT_EQ(a["dwells"].size(), b["dwells"].size()) << layout;
+  EXPECT_EQ(b["format"], "csv") << layout;
+}
+
+const std::string kLat = "--lat 45.7";
+
+TEST(CsvLayoutsCli, VendorHeaderReorderedWithExtraColumnsIsDetected) {
+  const Experiment& e = Experiment::get();
+  const fs::path vendor =
+      e.write("vendor.csv",
+              "\xEF\xBB\xBFTimestamp,Temperature,acc_x,acc_y,acc_z,gyro_x,gyro_y,gyro_z,Position,"
+              "status\r\n",
+              [](const Row& r) {
+                return fmt::format("{},25.5,{},{},{},{},{},{},{},ok\r", r[0], r[4], r[5], r[6],
+                                   r[1], r[2], r[3], r[7]);
+              });
+  const nlohmann::json canonical = run_json("calibrate", e.canonical, kLat);
+  expect_same_calibration(canonical, run_json("calibrate", vendor, kLat), "vendor");
+  // recalibrate (the dwells averaged) and inspect read it too.
+  const nlohmann::json r0 = run_json("recalibrate", e.canonical, kLat);
+  const nlohmann::json r1 = run_json("recalibrate", vendor, kLat + " --format csv");
+  ASSERT_FALSE(r0.empty() || r1.empty());
+  EXPECT_EQ(max_relative_difference(r0, r1, {"parameters"}), 0.0);
+  const nlohmann::json i0 = run_json("inspect", e.canonical, "");
+  const nlohmann::json i1 = run_json("inspect", vendor, "");
+  ASSERT_FALSE(i0.empty() || i1.empty());
+  EXPECT_EQ(i0["positions"], i1["positions"]);
+}
+
+TEST(CsvLayoutsCli, SemicolonHeaderlessWithAColumnMap) {
+  const Experiment& e = Experiment::get();
+  const fs::path semi = e.write("semi.txt", "logger 2.1 export\nunits: counts, m/s^2\n",
+                                [](const Row& r) {
+                                  return fmt::format("{};{};{};{};-1;{};{};{};{}", r[1], r[2],
+                                                     r[3], r[0], r[4], r[5], r[6], r[7]);
+                                });
+  const std::string map = "--columns gx,gy,gz,t,-,ax,ay,az,position --skip-rows 2";
+  const nlohmann::json canonical = run_json("calibrate", e.canonical, kLat);
+  expect_same_calibration(canonical, run_json("calibrate", semi, kLat + " " + map), "semicolon");
+  const nlohmann::json r0 = run_json("recalibrate", e.canonical, kLat);
+  const nlohmann::json r1 = run_json("recalibrate", semi, kLat + " --format csv " + map);
+  ASSERT_FALSE(r0.empty() || r1.empty());
+  EXPECT_EQ(max_relative_difference(r0, r1, {"parameters"}), 0.0);
+  // Without the map a header-less file cannot be read: the error says to give one.
+  const CliRun bad = run_cli("calibrate " + semi.string() + " " + kLat + " --format csv");
+  EXPECT_EQ(bad.exit_code, 4) << bad.output;
+  EXPECT_NE(bad.output.find("--columns"), std::string::npos) << bad.output;
+}
+
+TEST(CsvLayoutsCli, TimesInMilliseconds) {
+  const Experiment& e = Experiment::get();
+  const fs::path ms =
+      e.write("ms.csv", "time_ms,gx,gy,gz,ax,ay,az,position\n", [](const Row& r) {
+        return fmt::format("{},{},{},{},{},{},{},{}", g17(std::stod(r[0]) * 1000.0), r[1], r[2],
+                           r[3], r[4], r[5], r[6], r[7]);
+      });
+  const nlohmann::json canonical = run_json("calibrate", e.canonical, kLat);
+  expect_same_calibration(canonical, run_json("calibrate", ms, kLat + " --time-unit ms"), "ms");
+  // Not declared: 20 s sample steps are refused with the hint (not 40 000 s dwells).
+  const CliRun bad = run_cli("calibrate " + ms.string() + " " + kLat);
+  EXPECT_EQ(bad.exit_code, 4) << bad.output;
+  EXPECT_NE(bad.output.find("--time-unit ms"), std::string::npos) << bad.output;
+}
+
+TEST(CsvLayoutsCli, GyroRatesInDegreesPerSecond) {
+  const Experiment& e = Experiment::get();
+  // Physical rates: the raw outputs over the nominal scale factor, in deg/s; the reference
+  // holds the same rates in deg/h as the reader converts them (x 3600, the same double), as a
+  // canonical samples CSV.
+  constexpr double kK = 644.85;
+  auto dps = [](const std::string& n) { return std::stod(g17(std::stod(n) / kK / 3600.0)); };
+  const fs::path dph = e.write("dph.csv", "t,Ngx,Ngy,Ngz,ax,ay,az,position\n", [&](const Row& r) {
+    return fmt::format("{},{},{},{},{},{},{},{}", r[0], g17(dps(r[1]) * 3600.0),
+                       g17(dps(r[2]) * 3600.0), g17(dps(r[3]) * 3600.0), r[4], r[5], r[6], r[7]);
+  });
+  const fs::path rates = e.write("dps.csv", "t;wx;wy;wz;fx;fy;fz;label\n", [&](const Row& r) {
+    return fmt::format("{};{};{};{};{};{};{};{}", r[0], g17(dps(r[1])), g17(dps(r[2])),
+                       g17(dps(r[3])), r[4], r[5], r[6], r[7]);
+  });
+  const nlohmann::json reference = run_json("calibrate", dph, kLat + " --gyro-unit deg/h");
+  expect_same_calibration(reference, run_json("calibrate", rates, kLat + " --gyro-unit deg/s"),
+                          "deg_per_s");
+  // Declared rad/s: the rest norm is 57.3 x the Earth rate; the error names the unit.
+  const CliRun bad = run_cli("calibrate " + rates.string() + " " + kLat + " --gyro-unit rad/s");
+  EXPECT_EQ(bad.exit_code, 4) << bad.output;
+  EXPECT_NE(bad.output.find("give --gyro-unit deg/s"), std::string::npos) << bad.output;
+  // allan takes --gyro-unit: the first dwell of both files gives the same deviation.
+  const std::string window = " --start 0 --end 38 --axes gx,gy,gz --bootstrap 0";
+  const nlohmann::json a0 = run_json("allan", dph, "--gyro-unit deg/h" + window);
+  const nlohmann::json a1 = run_json("allan", rates, "--gyro-unit deg/s" + window);
+  ASSERT_FALSE(a0.empty() || a1.empty());
+  EXPECT_EQ(a0["axes"].dump(), a1["axes"].dump());
+}
+
+TEST(CsvLayoutsCli, BadValuesNameTheLineAndColumn) {
+  const Experiment& e = Experiment::get();
+  std::size_t k = 0;
+  const fs::path bad = e.write("inf.csv", "time,gx,gy,gz,ax,ay,az\n", [&k](const Row& r) {
+    return fmt::format("{},{},{},{},{},{},{}", r[0], r[1], ++k == 1000 ? "inf" : r[2], r[3], r[4],
+                       r[5], r[6]);
+  });
+  const CliRun r = run_cli("calibrate " + bad.string() + " " + kLat);
+  EXPECT_EQ(r.exit_code, 4) << r.output;
+  EXPECT_NE(r.output.find("inf.csv:1001:"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("column 3 'gy'"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace fogcal::testing
