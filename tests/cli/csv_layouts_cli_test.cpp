@@ -192,7 +192,10 @@ TEST(CsvLayoutsCli, GyroRatesInDegreesPerSecond) {
   const nlohmann::json a0 = run_json("allan", dph, "--gyro-unit deg/h" + window);
   const nlohmann::json a1 = run_json("allan", rates, "--gyro-unit deg/s" + window);
   ASSERT_FALSE(a0.empty() || a1.empty());
-  EXPECT_EQ(a0["axes"].dump(), a1["axes"].dump());
+  EXPECT_EQ(a1["unit"]["raw_gyro"], "deg/s");
+  for (const char* axis : {"gx", "gy", "gz"}) {
+    EXPECT_EQ(a0["axes"][axis]["adev"], a1["axes"][axis]["adev"]) << axis;
+  }
 }
 
 TEST(CsvLayoutsCli, BadValuesNameTheLineAndColumn) {

@@ -8,6 +8,7 @@
 
 #include "fogcal/core/error.hpp"
 #include "fogcal/io/imu_csv.hpp"
+#include "fogcal/io/imu_reader.hpp"
 #include "fogcal/io/increments_text.hpp"
 #include "fogcal/io/reference_csv.hpp"
 
@@ -78,6 +79,19 @@ TEST_F(NavFormats, ImuCsvRoundTrip) {
   // Refuses to overwrite without force.
   EXPECT_THROW(write_imu_csv(p, log, false), InputError);
   EXPECT_NO_THROW(write_imu_csv(p, log, true));
+}
+
+TEST_F(NavFormats, ImuCsvWithAByteOrderMarkIsReadAndDetected) {
+  const fs::path p = dir_ / "bom_imu.csv";
+  {
+    std::ofstream out(p, std::ios::binary);
+    out << "\xEF\xBB\xBF" << kHead << "0.01,1,2,3,4,5,6\r\n0.02,1,2,3,4,5,6\r\n";
+  }
+  EXPECT_TRUE(is_imu_csv(p));
+  EXPECT_EQ(detect_imu_format(p), ImuFormat::imu_csv);
+  const RawImuLog back = read_imu_log(p);
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_DOUBLE_EQ(back.gyro(2, 1), 3.0);
 }
 
 TEST_F(NavFormats, ImuCsvBadInputsNameTheLine) {

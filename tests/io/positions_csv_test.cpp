@@ -80,6 +80,18 @@ TEST(PositionsCsv, BadInputsNameFileLineAndField) {
   EXPECT_NE(e.find("no data rows"), std::string::npos) << e;
 }
 
+TEST(PositionsCsv, InfiniteAndOutOfRangeValuesNameTheLineAndColumn) {
+  const std::string h = "position,dwell_s,Ngx,Ngy,Ngz\n";
+  std::string e = expect_input_error(write_scratch("inf.csv", h + rows(3) + "P9,300,inf,2,3\n"));
+  EXPECT_NE(e.find("inf.csv:5:8"), std::string::npos) << e;
+  EXPECT_NE(e.find("Ngx"), std::string::npos) << e;
+  e = expect_input_error(write_scratch("big.csv", h + "P0,300,1e308,2,3\n" + rows(10)));
+  EXPECT_NE(e.find("big.csv:2:"), std::string::npos) << e;
+  EXPECT_NE(e.find("out of range"), std::string::npos) << e;
+  e = expect_input_error(write_scratch("long.csv", h + "P0,1e300,1,2,3\n" + rows(10)));
+  EXPECT_NE(e.find("dwell_s"), std::string::npos) << e;
+}
+
 TEST(StaticData, DetectsKinds) {
   EXPECT_EQ(detect_static_data_kind(write_scratch("k1.csv", "position,dwell_s,Ngx,Ngy,Ngz\n")),
             StaticDataKind::positions_csv);
