@@ -1,13 +1,17 @@
 // Reading speed of the IMU text formats through the reader core (io/imu_reader.hpp): bytes of
 // text parsed per second, the whole pipeline of a stream consumer (open, scan lines, split,
-// parse numbers, check time steps, fill chunks), without navigation.
+// parse numbers, check time steps, fill chunks), without navigation. The samples CSV reader
+// (whole file into memory) against the delimited CSV reader on the very same file (its header
+// t,Ngx,... maps by name), streamed and read whole.
 #include <filesystem>
 #include <random>
 
 #include <benchmark/benchmark.h>
 
+#include "fogcal/io/delimited_csv.hpp"
 #include "fogcal/io/imu_csv.hpp"
 #include "fogcal/io/imu_reader.hpp"
+#include "fogcal/io/samples_csv.hpp"
 
 namespace {
 
@@ -48,5 +52,56 @@ void BM_ReadImuCsv(benchmark::State& state) {
   state.SetBytesProcessed(state.iterations() * bytes);
 }
 BENCHMARK(BM_ReadImuCsv)->Unit(benchmark::kMillisecond);
+
+// The same samples as a samples CSV (t,Ngx,Ngy,Ngz,ax,ay,az, ~39 MB).
+const std::filesystem::path& samples_file() {
+  static const std::filesystem::path path = [] {
+    const auto p = std::filesystem::temp_directory_path() / "fogcal_io_bench_samples.csv";
+    const fogcal::RawImuLog raw = fogcal::read_imu_csv(sample_csv());
+    fogcal::SampleLog log;
+    log.t_s = raw.t_s;
+    log.N = raw.gyro.transpose();
+    log.accel = Eigen::Matrix<double, Eigen::Dynamic, 3>(raw.accel.transpose());
+    fogcal::write_samples_csv(p, log, true);
+    return p;
+  }();
+  return path;
+}
+
+void BM_ReadSamplesCsv(benchmark::State& state) {
+  const auto& path = samples_file();
+  for (auto _ : state) {
+    const fogcal::SampleLog log = fogcal::read_samples_csv(path);
+    benchmark::DoNotOptimize(log.t_s.data());
+  }
+  state.SetBytesProcessed(state.iterations() *
+                          static_cast<std::int64_t>(std::filesystem::file_size(path)));
+}
+BENCHMARK(BM_ReadSamplesCsv)->Unit(benchmark::kMillisecond);
+
+void BM_StreamDelimitedCsv(benchmark::State& state) {
+  const auto& path = samples_file();
+  fogcal::ImuChunk chunk;
+  for (auto _ : state) {
+    const auto reader = fogcal::open_delimited_csv(path, {});
+    std::size_t n = 0;
+    while (reader->read(chunk, fogcal::kImuChunkSamples)) n += chunk.size();
+    benchmark::DoNotOptimize(n);
+  }
+  state.SetBytesProcessed(state.iterations() *
+                          static_cast<std::int64_t>(std::filesystem::file_size(path)));
+}
+BENCHMARK(BM_StreamDelimitedCsv)->Unit(benchmark::kMillisecond);
+
+void BM_ReadDelimitedCsv(benchmark::State& state) {
+  const auto& path = samples_file();
+  for (auto _ : state) {
+    const fogcal::DelimitedLog log = fogcal::read_delimited_csv(path, {});
+    benchmark::DoNotOptimize(log.log.t_s.data());
+  }
+  state.SetBytesProcessed(state.iterations() *
+                          static_cast<std::int64_t>(std::filesystem::file_size(path)));
+}
+BENCHMARK(BM_ReadDelimitedCsv)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -4,6 +4,9 @@
 #include <array>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <system_error>
 
 #include <fmt/format.h>
 
@@ -565,7 +568,13 @@ DelimitedLog read_delimited_csv(const std::filesystem::path& path, DelimitedCsvO
   options.keep_labels = true;
   DelimitedCsvReader reader(path, options);
   DelimitedLog out;
-  out.log = read_all(reader);
+  // Room for every row at once, as the samples CSV reader makes (a row is some 40 bytes or more;
+  // untouched reserved pages cost nothing).
+  std::error_code ec;
+  const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
+  const std::size_t rows = ec ? 0 : static_cast<std::size_t>(bytes / 40);
+  if (options.keep_labels && reader.has_labels()) reader.labels().reserve(rows);
+  out.log = read_all(reader, rows);
   if (reader.has_labels()) out.labels = std::move(reader.labels());
   if (reader.has_temperatures()) out.temp_c = std::move(reader.temperatures());
   return out;

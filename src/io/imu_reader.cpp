@@ -131,18 +131,20 @@ std::unique_ptr<ImuReader> memory_imu_reader(const RawImuLog& log) {
   return std::make_unique<io::detail::MemoryReader>(log);
 }
 
-RawImuLog read_all(ImuReader& reader) {
+RawImuLog read_all(ImuReader& reader, std::size_t expected_samples) {
   RawImuLog log;
   static_cast<ImuHeader&>(log) = reader.header();
   ImuChunk chunk;
   std::vector<double> g, a;
+  log.t_s.reserve(expected_samples);
+  g.reserve(3 * expected_samples);
+  a.reserve(3 * expected_samples);
   while (reader.read(chunk, kImuChunkSamples)) {
-    for (std::size_t k = 0; k < chunk.size(); ++k) {
-      const auto c = static_cast<Eigen::Index>(k);
-      log.t_s.push_back(chunk.t_s[k]);
-      g.insert(g.end(), {chunk.gyro(0, c), chunk.gyro(1, c), chunk.gyro(2, c)});
-      a.insert(a.end(), {chunk.accel(0, c), chunk.accel(1, c), chunk.accel(2, c)});
-    }
+    // A chunk's first size() columns are 3 x size() contiguous doubles (column-major).
+    const auto values = static_cast<std::ptrdiff_t>(3 * chunk.size());
+    log.t_s.insert(log.t_s.end(), chunk.t_s.begin(), chunk.t_s.end());
+    g.insert(g.end(), chunk.gyro.data(), chunk.gyro.data() + values);
+    a.insert(a.end(), chunk.accel.data(), chunk.accel.data() + values);
   }
   if (log.t_s.empty()) throw_input_error(log.source, 0, "no samples");
   const auto n = static_cast<Eigen::Index>(log.t_s.size());

@@ -77,8 +77,9 @@ std::unique_ptr<ImuReader> memory_imu_reader(const RawImuLog& log);
 RawImuLog read_imu_log(const std::filesystem::path& path, ImuFormat format = ImuFormat::automatic);
 RawImuLog read_imu_log(const std::filesystem::path& path, ImuFormat format,
                        const DelimitedCsvOptions& csv);
-/// Drains a reader into memory.
-RawImuLog read_all(ImuReader& reader);
+/// Drains a reader into memory; `expected_samples` (e.g. from the file size) is reserved up
+/// front so that the arrays of a long log are not grown and copied.
+RawImuLog read_all(ImuReader& reader, std::size_t expected_samples = 0);
 
 /// The number of samples per chunk the library's stream consumers use.
 inline constexpr std::size_t kImuChunkSamples = 1u << 14;
