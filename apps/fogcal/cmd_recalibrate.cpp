@@ -59,7 +59,8 @@ void register_recalibrate(CLI::App& app) {
   auto* sub = app.add_subcommand(
       "recalibrate",
       "Recalibrate the 12 coefficients from multi-position static data (positions CSV, samples "
-      "CSV, delimited CSV, PSINS log or IMU CSV); least squares with its standard deviations by default");
+      "CSV, delimited CSV, PSINS log or IMU CSV); least squares with its standard deviations by "
+      "default");
   sub->add_option("FILE", a->file, "Static data file")->required()->check(CLI::ExistingFile);
   a->input.add(*sub);
   sub->add_option("--preset", a->preset,

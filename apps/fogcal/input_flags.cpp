@@ -19,7 +19,9 @@ void InputFlags::add(CLI::App& app) {
       ->capture_default_str();
   app.add_option_function<std::string>(
          "--time-unit",
-         [this](const std::string& s) { csv.time_unit = parse_enum(kTimeUnitNames, s, "--time-unit"); },
+         [this](const std::string& s) {
+           csv.time_unit = parse_enum(kTimeUnitNames, s, "--time-unit");
+         },
          "csv: unit of the time column (default s, checked for plausibility)")
       ->check(CLI::IsMember(enum_names(kTimeUnitNames)));
   app.add_option("--rate", csv.rate_hz, "csv without a time column: the sample rate, Hz");

@@ -58,15 +58,15 @@ constexpr CsvNameRule kCsvExactNames[] = {
 
 // Gyro and accelerometer names: one of these, an optional '_', then x, y or z.
 constexpr std::string_view kCsvGyroPrefixes[] = {
-    "g",     "gyro",  "gyr",   "gyroscope",    "w",   "omega", "ng",
-    "rate",  "ang_rate", "angular_rate", "angular_velocity", "dtheta", "dth", "dang"};
+    "g",    "gyro",     "gyr",          "gyroscope",        "w",      "omega", "ng",
+    "rate", "ang_rate", "angular_rate", "angular_velocity", "dtheta", "dth",   "dang"};
 constexpr std::string_view kCsvAccelPrefixes[] = {
-    "a", "acc", "accel", "acceleration", "accelerometer", "f", "sf", "specific_force", "dv",
-    "dvel"};
+    "a", "acc", "accel",          "acceleration", "accelerometer",
+    "f", "sf",  "specific_force", "dv",           "dvel"};
 
 // Unit words a name may end with ("gyro_x_dps", "time_s", "acc_z_m_s2").
-constexpr std::string_view kCsvUnitWords[] = {"s",   "ms",   "us",  "ns",   "deg", "dps", "dph",
-                                              "rad", "rads", "mps2", "ms2", "m",   "s2",  "g",
+constexpr std::string_view kCsvUnitWords[] = {"s",   "ms",   "us",   "ns",  "deg", "dps",   "dph",
+                                              "rad", "rads", "mps2", "ms2", "m",   "s2",    "g",
                                               "h",   "c",    "degc", "k",   "raw", "counts"};
 
 std::string csv_normalised(std::string_view name) {
@@ -276,7 +276,8 @@ class DelimitedCsvReader : public ImuReader {
     std::vector<CsvColumn> cols;
     if (!o_.columns.empty()) {
       cols = parse_csv_columns(o_.columns, "columns");
-      roles_ = csv_roles(cols, "columns", [](const std::string& m) { throw_option_error("columns", m); });
+      roles_ = csv_roles(cols, "columns",
+                         [](const std::string& m) { throw_option_error("columns", m); });
       // A header row is a first line whose mapped fields are not all numbers.
       pending_row_ = static_cast<int>(fields_.size()) >= roles_.width;
       for (std::size_t i = 0; i < cols.size() && pending_row_ && i < fields_.size(); ++i) {
@@ -286,16 +287,18 @@ class DelimitedCsvReader : public ImuReader {
           pending_row_ = false;
         }
       }
-      for (std::size_t i = 0; i < cols.size(); ++i) names_.push_back(std::string(kCsvColumnNames[static_cast<std::size_t>(cols[i])].name));
+      for (std::size_t i = 0; i < cols.size(); ++i)
+        names_.push_back(std::string(kCsvColumnNames[static_cast<std::size_t>(cols[i])].name));
     } else {
       for (const std::string_view f : fields_) {
         cols.push_back(csv_column_of_name(f));
         names_.emplace_back(f);
       }
       roles_ = csv_roles(cols, "header", [this, line](const std::string& m) {
-        scan_.fail(fmt::format("{} (found '{}'; name the columns with --columns, e.g. "
-                               "t,gx,gy,gz,ax,ay,az, '-' to skip one)",
-                               m, io::detail::trim(line)));
+        scan_.fail(
+            fmt::format("{} (found '{}'; name the columns with --columns, e.g. "
+                        "t,gx,gy,gz,ax,ay,az, '-' to skip one)",
+                        m, io::detail::trim(line)));
       });
     }
     if (roles_.t < 0 && !(o_.rate_hz > 0.0)) {
@@ -328,15 +331,13 @@ class DelimitedCsvReader : public ImuReader {
     }
     if (static_cast<int>(fields_.size()) < roles_.width) {
       scan_.fail(fmt::format("expected at least {} fields, found {}{}", roles_.width,
-                             fields_.size(),
-                             scan_.unterminated() ? " (truncated last line)" : ""));
+                             fields_.size(), scan_.unterminated() ? " (truncated last line)" : ""));
     }
     const double t = roles_.t >= 0 ? number(roles_.t) / time_divisor_
                                    : static_cast<double>(rows_ + 1) / o_.rate_hz;
     if (rows_ > 0 && !(t > t_)) {
-      scan_.fail_at(field(roles_.t),
-                    fmt::format("{}: time {} does not increase (previous {})",
-                                what_[static_cast<std::size_t>(roles_.t)], t, t_));
+      scan_.fail_at(field(roles_.t), fmt::format("{}: time {} does not increase (previous {})",
+                                                 what_[static_cast<std::size_t>(roles_.t)], t, t_));
     }
     t_ = t;
     for (int k = 0; k < 3; ++k) {
@@ -429,13 +430,13 @@ class DelimitedCsvReader : public ImuReader {
       if (std::abs(ratio(h, mean) - 1.0) <= tol) {
         throw_input_error(
             header_.source, 0,
-            fmt::format("at rest (the first {} samples) the {} norm is {:.4g} x {} in the "
-                        "declared units ({}, {}) but {:.4g} x with {}: give {}",
-                        std::min(ahead_.size(), kCsvStaticRows), sensor, declared, reference,
-                        to_string(header_.kind),
-                        sensor == "gyro" ? to_string(header_.gyro_unit)
-                                         : to_string(header_.accel_unit),
-                        ratio(h, mean), guess.flags, guess.flags));
+            fmt::format(
+                "at rest (the first {} samples) the {} norm is {:.4g} x {} in the "
+                "declared units ({}, {}) but {:.4g} x with {}: give {}",
+                std::min(ahead_.size(), kCsvStaticRows), sensor, declared, reference,
+                to_string(header_.kind),
+                sensor == "gyro" ? to_string(header_.gyro_unit) : to_string(header_.accel_unit),
+                ratio(h, mean), guess.flags, guess.flags));
       }
     }
   }
@@ -478,16 +479,16 @@ class DelimitedCsvReader : public ImuReader {
 
 void DelimitedCsvOptions::validate() const {
   if (!columns.empty()) (void)parse_csv_columns(columns, "columns");
-  if (skip_rows < 0) throw_option_error("skip_rows", fmt::format("must be >= 0, got {}", skip_rows));
+  if (skip_rows < 0)
+    throw_option_error("skip_rows", fmt::format("must be >= 0, got {}", skip_rows));
   if (!(rate_hz >= 0.0) || !std::isfinite(rate_hz)) {
     throw_option_error("rate", fmt::format("must be a sample rate > 0 Hz, got {}", rate_hz));
   }
   const bool inc = increments || gyro_unit == GyroUnit::rad || accel_unit == AccelUnit::mps;
   if (inc && gyro_unit != GyroUnit::counts && gyro_unit != GyroUnit::rad) {
-    throw_option_error("gyro_unit",
-                       fmt::format("increments are counts or rad, not {} (rates: drop "
-                                   "--increments)",
-                                   to_string(gyro_unit)));
+    throw_option_error("gyro_unit", fmt::format("increments are counts or rad, not {} (rates: drop "
+                                                "--increments)",
+                                                to_string(gyro_unit)));
   }
   if (inc && accel_unit == AccelUnit::g) {
     throw_option_error("accel_unit", "increments are m/s (velocity increments), not g");
@@ -499,8 +500,8 @@ bool DelimitedCsvOptions::layout_given() const {
          time_unit.has_value() || rate_hz > 0.0;
 }
 
-DelimitedCsvOptions with_units(DelimitedCsvOptions layout, GyroUnit gyro_unit,
-                               AccelUnit accel_unit, bool increments) {
+DelimitedCsvOptions with_units(DelimitedCsvOptions layout, GyroUnit gyro_unit, AccelUnit accel_unit,
+                               bool increments) {
   layout.gyro_unit = gyro_unit;
   layout.accel_unit = accel_unit;
   layout.increments = increments;

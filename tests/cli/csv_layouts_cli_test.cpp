@@ -34,9 +34,10 @@ struct Experiment {
   std::vector<Row> rows;
 
   Experiment() {
-    const CliRun r = run_cli("simulate static --samples --rotations --dwell 40 --rate 50 --seed 11 "
-                             "--out " +
-                             canonical.string());
+    const CliRun r = run_cli(
+        "simulate static --samples --rotations --dwell 40 --rate 50 --seed 11 "
+        "--out " +
+        canonical.string());
     EXPECT_EQ(r.exit_code, 0) << r.output;
     std::ifstream in(canonical);
     std::string line;
@@ -132,11 +133,11 @@ TEST(CsvLayoutsCli, VendorHeaderReorderedWithExtraColumnsIsDetected) {
 
 TEST(CsvLayoutsCli, SemicolonHeaderlessWithAColumnMap) {
   const Experiment& e = Experiment::get();
-  const fs::path semi = e.write("semi.txt", "logger 2.1 export\nunits: counts, m/s^2\n",
-                                [](const Row& r) {
-                                  return fmt::format("{};{};{};{};-1;{};{};{};{}", r[1], r[2],
-                                                     r[3], r[0], r[4], r[5], r[6], r[7]);
-                                });
+  const fs::path semi =
+      e.write("semi.txt", "logger 2.1 export\nunits: counts, m/s^2\n", [](const Row& r) {
+        return fmt::format("{};{};{};{};-1;{};{};{};{}", r[1], r[2], r[3], r[0], r[4], r[5], r[6],
+                           r[7]);
+      });
   const std::string map = "--columns gx,gy,gz,t,-,ax,ay,az,position --skip-rows 2";
   const nlohmann::json canonical = run_json("calibrate", e.canonical, kLat);
   expect_same_calibration(canonical, run_json("calibrate", semi, kLat + " " + map), "semicolon");
@@ -152,11 +153,10 @@ TEST(CsvLayoutsCli, SemicolonHeaderlessWithAColumnMap) {
 
 TEST(CsvLayoutsCli, TimesInMilliseconds) {
   const Experiment& e = Experiment::get();
-  const fs::path ms =
-      e.write("ms.csv", "time_ms,gx,gy,gz,ax,ay,az,position\n", [](const Row& r) {
-        return fmt::format("{},{},{},{},{},{},{},{}", g17(std::stod(r[0]) * 1000.0), r[1], r[2],
-                           r[3], r[4], r[5], r[6], r[7]);
-      });
+  const fs::path ms = e.write("ms.csv", "time_ms,gx,gy,gz,ax,ay,az,position\n", [](const Row& r) {
+    return fmt::format("{},{},{},{},{},{},{},{}", g17(std::stod(r[0]) * 1000.0), r[1], r[2], r[3],
+                       r[4], r[5], r[6], r[7]);
+  });
   const nlohmann::json canonical = run_json("calibrate", e.canonical, kLat);
   expect_same_calibration(canonical, run_json("calibrate", ms, kLat + " --time-unit ms"), "ms");
   // Not declared: 20 s sample steps are refused with the hint (not 40 000 s dwells).

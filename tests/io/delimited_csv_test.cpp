@@ -3,8 +3,12 @@
 // increments, the checks naming file:line:column, and the detection of every format.
 #include "fogcal/io/delimited_csv.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <string>
+#include <vector>
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -28,8 +32,8 @@ std::string rest_rows(int n, char sep = ',', double t_scale = 1.0, double g_scal
   for (int k = 1; k <= n; ++k) {
     out += fmt::format("{:.17g}{}{:.17g}{}{:.17g}{}{:.17g}{}{:.17g}{}{:.17g}{}{:.17g}\n",
                        0.01 * k * t_scale, sep, 0.01 * k * g_scale, sep, -0.02 * g_scale, sep,
-                       wgs84::kEarthRateDph * g_scale, sep, 0.001 * a_scale, sep,
-                       -0.002 * a_scale, sep, 9.80665 * a_scale);
+                       wgs84::kEarthRateDph * g_scale, sep, 0.001 * a_scale, sep, -0.002 * a_scale,
+                       sep, 9.80665 * a_scale);
   }
   return out;
 }
@@ -80,8 +84,9 @@ TEST(DelimitedCsv, ColumnMapsAreChecked) {
 }
 
 TEST(DelimitedCsv, ReadsAHeaderInAnyOrderWithExtraColumns) {
-  std::string text = "\xEF\xBB\xBF# vendor export\r\nstatus;Temp;acc_z;acc_y;acc_x;gyro_z;gyro_y;"
-                     "gyro_x;Timestamp;Position\r\n";
+  std::string text =
+      "\xEF\xBB\xBF# vendor export\r\nstatus;Temp;acc_z;acc_y;acc_x;gyro_z;gyro_y;"
+      "gyro_x;Timestamp;Position\r\n";
   for (int k = 1; k <= 5; ++k) {
     text += fmt::format("ok;{};9.8;0.2;0.1;{};20;10;{};P{}\r\n", 20 + k, 30 + k, 0.01 * k,
                         k < 3 ? 1 : 2);
@@ -150,16 +155,16 @@ TEST(DelimitedCsv, TimeUnitsAndRates) {
             std::string::npos);
   o.columns = "t,gx,gy,gz";
   o.rate_hz = 100.0;
-  EXPECT_THROW(read_delimited_csv(write_scratch("both.csv", "1,1,2,3\n2,1,2,3\n"), o),
-               OptionError);
+  EXPECT_THROW(read_delimited_csv(write_scratch("both.csv", "1,1,2,3\n2,1,2,3\n"), o), OptionError);
 }
 
 TEST(DelimitedCsv, TimesInMillisecondsDeclaredSecondsAreCaught) {
-  const auto p = write_scratch("msdefault.csv", "t,gx,gy,gz\n" + [] {
-    std::string s;
-    for (int k = 1; k <= 200; ++k) s += fmt::format("{},1,2,3\n", 10 * k);
-    return s;
-  }());
+  const auto p = write_scratch(
+      "msdefault.csv", "t,gx,gy,gz\n" + [] {
+        std::string s;
+        for (int k = 1; k <= 200; ++k) s += fmt::format("{},1,2,3\n", 10 * k);
+        return s;
+      }());
   EXPECT_NE(input_error(p).find("--time-unit ms"), std::string::npos);
   DelimitedCsvOptions o;
   o.time_unit = TimeUnit::s;  // stated: believed
@@ -175,7 +180,8 @@ TEST(DelimitedCsv, UnitMistakesAtRestAreCaught) {
   // Right units: read.
   EXPECT_EQ(read_delimited_csv(write_scratch("ok.csv", h + rest_rows(200)), o).log.size(), 200u);
   // Accelerometers in g declared m/s^2.
-  std::string e = input_error(write_scratch("g.csv", h + rest_rows(200, ',', 1, 1, 1 / 9.80665)), o);
+  std::string e =
+      input_error(write_scratch("g.csv", h + rest_rows(200, ',', 1, 1, 1 / 9.80665)), o);
   EXPECT_NE(e.find("--accel-unit g"), std::string::npos) << e;
   // Gyro rates in rad/s declared deg/s, deg/s declared deg/h.
   o.gyro_unit = GyroUnit::dps;
@@ -233,11 +239,12 @@ TEST(DelimitedCsv, BadValuesNameFileLineAndColumn) {
 }
 
 TEST(DelimitedCsv, StreamsInChunks) {
-  const auto p = write_scratch("stream.csv", "t,gx,gy,gz\n" + [] {
-    std::string s;
-    for (int k = 1; k <= 10000; ++k) s += fmt::format("{:.17g},{},2,3\n", 0.01 * k, k);
-    return s;
-  }());
+  const auto p = write_scratch(
+      "stream.csv", "t,gx,gy,gz\n" + [] {
+        std::string s;
+        for (int k = 1; k <= 10000; ++k) s += fmt::format("{:.17g},{},2,3\n", 0.01 * k, k);
+        return s;
+      }());
   const auto reader = open_delimited_csv(p, {});
   ImuChunk chunk;
   std::size_t n = 0;
@@ -261,8 +268,7 @@ TEST(LogFormat, DetectsEveryFormat) {
             LogFormat::samples_csv);
   EXPECT_EQ(detect_format(write_scratch("f3.csv", "\xEF\xBB\xBF# fogcal-imu version=1\n")),
             LogFormat::imu_csv);
-  EXPECT_EQ(detect_format(write_scratch("f4.csv", "time;gyro_x;gyro_y;gyro_z\n")),
-            LogFormat::csv);
+  EXPECT_EQ(detect_format(write_scratch("f4.csv", "time;gyro_x;gyro_y;gyro_z\n")), LogFormat::csv);
   EXPECT_EQ(detect_format(write_scratch("f5.csv", "\xEF\xBB\xBFTimestamp,gx,gy,gz,ax,ay,az\n")),
             LogFormat::csv);
   EXPECT_EQ(detect_format(write_scratch("f6.txt", "% psins\n0 0 0 0 0 0\n")), LogFormat::psins);
@@ -276,6 +282,25 @@ TEST(LogFormat, DetectsEveryFormat) {
   for (std::size_t i = 0; i < log_formats().size(); ++i) {
     EXPECT_EQ(log_formats()[i].name, kLogFormatNames[i + 1].name);
     EXPECT_FALSE(log_formats()[i].summary.empty());
+  }
+}
+
+TEST(LogFormat, EveryFormatHasItsSectionInTheDocs) {
+  // FOGCAL_SHARED_DIR is "<source>/../shared": docs/formats.md is under <source>.
+  const std::filesystem::path docs =
+      std::filesystem::path(FOGCAL_SHARED_DIR).parent_path().parent_path() / "docs" / "formats.md";
+  std::ifstream in(docs);
+  ASSERT_TRUE(in) << docs;
+  std::vector<std::string> headings;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("## ", 0) == 0) headings.push_back(line);
+  }
+  for (const LogFormatInfo& f : log_formats()) {
+    const std::string tag = fmt::format("`--format {}`", f.name);
+    const bool found = std::any_of(headings.begin(), headings.end(), [&](const std::string& h) {
+      return h.find(tag) != std::string::npos;
+    });
+    EXPECT_TRUE(found) << "docs/formats.md has no '## ...' heading with " << tag;
   }
 }
 

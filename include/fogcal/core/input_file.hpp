@@ -26,9 +26,9 @@ void set_max_input_bytes(std::uintmax_t bytes);
 /// file otherwise.
 std::uintmax_t check_input_file(const std::filesystem::path& path);
 
-/// The first line of `path` (without its line break or a leading UTF-8 BOM), read from at most its first `max_bytes`
-/// bytes: format sniffing that neither blocks on a FIFO nor reads a huge file without newlines.
-/// Checks the file as `check_input_file` does.
+/// The first line of `path` (without its line break or a leading UTF-8 BOM), read from at most its
+/// first `max_bytes` bytes: format sniffing that neither blocks on a FIFO nor reads a huge file
+/// without newlines. Checks the file as `check_input_file` does.
 std::string read_first_line(const std::filesystem::path& path, std::size_t max_bytes = 65536);
 
 /// True when `path` names (by `std::filesystem::equivalent`) a recorded input of the open job.

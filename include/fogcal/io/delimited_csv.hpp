@@ -81,10 +81,11 @@ struct DelimitedCsvOptions {
   /// Column map in file order ("t,gx,gy,gz,ax,ay,az", '-' skips); empty: from the header row.
   std::string columns;
   CsvDelimiter delimiter = CsvDelimiter::automatic;
-  int skip_rows = 0;                   ///< lines dropped before the header / first data row
-  std::optional<TimeUnit> time_unit;   ///< unset: s, with the "times in ms?" check
-  double rate_hz = 0.0;                ///< > 0: no time column, t_k = (k + 1) / rate_hz
-  GyroUnit gyro_unit = GyroUnit::counts;  ///< rates: counts|deg/h|deg/s|rad/s; increments: counts|rad
+  int skip_rows = 0;                  ///< lines dropped before the header / first data row
+  std::optional<TimeUnit> time_unit;  ///< unset: s, with the "times in ms?" check
+  double rate_hz = 0.0;               ///< > 0: no time column, t_k = (k + 1) / rate_hz
+  GyroUnit gyro_unit =
+      GyroUnit::counts;  ///< rates: counts|deg/h|deg/s|rad/s; increments: counts|rad
   AccelUnit accel_unit = AccelUnit::mps2;  ///< rates: m/s^2|g; increments: m/s
   bool increments = false;                 ///< every sensor column is an increment
   bool keep_labels = false;                ///< keep the position labels and temperatures
@@ -94,8 +95,8 @@ struct DelimitedCsvOptions {
 };
 
 /// `layout` with the units of a loader's options (which hold them for every format).
-DelimitedCsvOptions with_units(DelimitedCsvOptions layout, GyroUnit gyro_unit,
-                               AccelUnit accel_unit, bool increments);
+DelimitedCsvOptions with_units(DelimitedCsvOptions layout, GyroUnit gyro_unit, AccelUnit accel_unit,
+                               bool increments);
 
 /// The column a header name stands for (case-insensitive, spaces/'-' as '_', a unit suffix in
 /// brackets or after the last '_' such as `[deg/s]` or `_dps` ignored); `skip` when unknown.

@@ -1,8 +1,8 @@
 /// @file
 /// Turns any supported input into multi-position static data: a positions CSV is read as is;
-/// a samples CSV, a delimited CSV or an IMU log (PSINS text/binary, IMU CSV) is split into static positions (by
-/// its `position` labels or, without labels, by automatic static-segment detection) and
-/// robustly averaged.
+/// a samples CSV, a delimited CSV or an IMU log (PSINS text/binary, IMU CSV) is split into static
+/// positions (by its `position` labels or, without labels, by automatic static-segment detection)
+/// and robustly averaged.
 ///
 /// Units. The data's outputs are in a declared unit (`unit`): raw `counts` of the FOG model
 /// (K in output units per deg/h, ~645 bit*h/deg for the paper's triad), or a physical rate
