@@ -198,6 +198,42 @@ TEST(CsvLayoutsCli, GyroRatesInDegreesPerSecond) {
   }
 }
 
+TEST(CsvLayoutsCli, NavigateReadsAVendorCsvAsItsImuCsv) {
+  const Experiment& e = Experiment::get();
+  const fs::path imu = e.dir / "rot_imu.csv", coef = e.dir / "coef.json";
+  CliRun r = run_cli(
+      "simulate static --samples --rotations --dwell 40 --rate 50 --seed 11 "
+      "--format imu-csv --out " +
+      imu.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = run_cli("calibrate " + e.canonical.string() + " " + kLat + " --out " + coef.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  // The IMU CSV's rows under vendor names, semicolons, no header line of fogcal's.
+  std::ifstream in(imu);
+  std::vector<std::string> lines;
+  for (std::string l; std::getline(in, l);) {
+    if (!l.empty() && l[0] != '#' && l.rfind("t_s", 0) != 0) lines.push_back(l);
+  }
+  const fs::path vendor = e.dir / "nav_vendor.csv";
+  {
+    std::ofstream out(vendor);
+    out << "timestamp;gyro_x;gyro_y;gyro_z;acc_x;acc_y;acc_z\n";
+    for (std::string l : lines) {
+      std::replace(l.begin(), l.end(), ',', ';');
+      out << l << '\n';
+    }
+  }
+  const std::string flags = "--coefficients " + coef.string() +
+                            " --max-duration-s 30 --no-prediction --position 45.7 126.6 0";
+  const nlohmann::json a = run_json("navigate", imu, flags);
+  const nlohmann::json b = run_json("navigate", vendor, flags + " --format csv");
+  ASSERT_FALSE(a.empty() || b.empty());
+  for (const char* key : {"final_position_error_m", "max_position_error_m", "final_north_error_m",
+                          "final_east_error_m", "samples", "alignment"}) {
+    EXPECT_EQ(a[key], b[key]) << key;
+  }
+}
+
 TEST(CsvLayoutsCli, BadValuesNameTheLineAndColumn) {
   const Experiment& e = Experiment::get();
   std::size_t k = 0;
