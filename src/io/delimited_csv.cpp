@@ -278,8 +278,9 @@ class DelimitedCsvReader : public ImuReader {
       cols = parse_csv_columns(o_.columns, "columns");
       roles_ = csv_roles(cols, "columns",
                          [](const std::string& m) { throw_option_error("columns", m); });
-      // A header row is a first line whose mapped fields are not all numbers.
-      pending_row_ = static_cast<int>(fields_.size()) >= roles_.width;
+      // A header row is a first line with a mapped field that is not a number (a short first
+      // row of numbers is data, and refused as such).
+      pending_row_ = true;
       for (std::size_t i = 0; i < cols.size() && pending_row_ && i < fields_.size(); ++i) {
         double v = 0.0;
         if (cols[i] != CsvColumn::skip && cols[i] != CsvColumn::position &&
@@ -410,15 +411,19 @@ class DelimitedCsvReader : public ImuReader {
     return gyro_model_rate(h, mean, h.dt_s).norm() / wgs84::kEarthRateDph;
   }
 
+  static std::string_view unit_text(const ImuHeader& h, bool gyro) {
+    return gyro ? to_string(h.gyro_unit) : to_string(h.accel_unit);
+  }
+
   template <std::size_t N, typename Ratio>
-  void suggest(const CsvUnitGuess (&guesses)[N], const Eigen::Vector3d& mean, double tol,
-               std::string_view sensor, std::string_view reference, Ratio ratio) const {
+  void suggest(const CsvUnitGuess (&guesses)[N], const Eigen::Vector3d& mean, double tol, bool gyro,
+               std::string_view reference, Ratio ratio) const {
     const double declared = ratio(header_, mean);
     if (std::abs(declared - 1.0) <= tol) return;
     for (const CsvUnitGuess& guess : guesses) {
       ImuHeader h = header_;
       h.kind = guess.kind;
-      if (sensor == "gyro") {
+      if (gyro) {
         h.gyro_unit = guess.gyro;
       } else {
         h.accel_unit = guess.accel;
@@ -430,13 +435,11 @@ class DelimitedCsvReader : public ImuReader {
       if (std::abs(ratio(h, mean) - 1.0) <= tol) {
         throw_input_error(
             header_.source, 0,
-            fmt::format(
-                "at rest (the first {} samples) the {} norm is {:.4g} x {} in the "
-                "declared units ({}, {}) but {:.4g} x with {}: give {}",
-                std::min(ahead_.size(), kCsvStaticRows), sensor, declared, reference,
-                to_string(header_.kind),
-                sensor == "gyro" ? to_string(header_.gyro_unit) : to_string(header_.accel_unit),
-                ratio(h, mean), guess.flags, guess.flags));
+            fmt::format("at rest (the first {} samples) the {} norm is {:.4g} x {} read as {} "
+                        "{}, {:.4g} x read as {} {}: give {}",
+                        std::min(ahead_.size(), kCsvStaticRows), gyro ? "gyro" : "accelerometer",
+                        declared, reference, unit_text(header_, gyro), to_string(header_.kind),
+                        ratio(h, mean), unit_text(h, gyro), to_string(h.kind), guess.flags));
       }
     }
   }
@@ -448,14 +451,14 @@ class DelimitedCsvReader : public ImuReader {
     const auto accel = [this](const ImuHeader& h, const Eigen::Vector3d& m) {
       return accel_ratio(h, m);
     };
-    suggest(kCsvAccelGuesses, acc, 0.03, "accelerometer", "g", accel);
+    suggest(kCsvAccelGuesses, acc, 0.03, false, "g", accel);
     // At rest (the accelerometers read 1 g) the gyros read the Earth rate.
     if (std::abs(accel_ratio(header_, acc) - 1.0) > 0.03) return;
     if (header_.gyro_unit == GyroUnit::counts) return;  // needs the scale factors
     const auto gyro = [this](const ImuHeader& h, const Eigen::Vector3d& m) {
       return gyro_ratio(h, m);
     };
-    suggest(kCsvGyroGuesses, mean_of(ahead_.gyro, n), 0.3, "gyro", "the Earth rate", gyro);
+    suggest(kCsvGyroGuesses, mean_of(ahead_.gyro, n), 0.3, true, "the Earth rate", gyro);
   }
 
   DelimitedCsvOptions o_;
