@@ -1,5 +1,6 @@
 #include "fogcal/io/imu_reader.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 
@@ -135,21 +136,28 @@ RawImuLog read_all(ImuReader& reader, std::size_t expected_samples) {
   RawImuLog log;
   static_cast<ImuHeader&>(log) = reader.header();
   ImuChunk chunk;
-  std::vector<double> g, a;
+  // Straight into the log's matrices (grown by realloc when the hint was short, trimmed at the
+  // end): one copy per sample, from the chunk.
+  auto capacity = static_cast<Eigen::Index>(expected_samples);
   log.t_s.reserve(expected_samples);
-  g.reserve(3 * expected_samples);
-  a.reserve(3 * expected_samples);
+  log.gyro.resize(3, capacity);
+  log.accel.resize(3, capacity);
+  Eigen::Index n = 0;
   while (reader.read(chunk, kImuChunkSamples)) {
-    // A chunk's first size() columns are 3 x size() contiguous doubles (column-major).
-    const auto values = static_cast<std::ptrdiff_t>(3 * chunk.size());
+    const auto m = static_cast<Eigen::Index>(chunk.size());
+    if (n + m > capacity) {
+      capacity = std::max(2 * capacity, n + m);
+      log.gyro.conservativeResize(3, capacity);
+      log.accel.conservativeResize(3, capacity);
+    }
     log.t_s.insert(log.t_s.end(), chunk.t_s.begin(), chunk.t_s.end());
-    g.insert(g.end(), chunk.gyro.data(), chunk.gyro.data() + values);
-    a.insert(a.end(), chunk.accel.data(), chunk.accel.data() + values);
+    log.gyro.middleCols(n, m) = chunk.gyro.leftCols(m);
+    log.accel.middleCols(n, m) = chunk.accel.leftCols(m);
+    n += m;
   }
   if (log.t_s.empty()) throw_input_error(log.source, 0, "no samples");
-  const auto n = static_cast<Eigen::Index>(log.t_s.size());
-  log.gyro = Eigen::Map<const Eigen::Matrix3Xd>(g.data(), 3, n);
-  log.accel = Eigen::Map<const Eigen::Matrix3Xd>(a.data(), 3, n);
+  log.gyro.conservativeResize(3, n);
+  log.accel.conservativeResize(3, n);
   return log;
 }
 
