@@ -14,6 +14,7 @@
 #include "fogcal/calib/imu_calibration.hpp"
 #include "fogcal/core/output_file.hpp"
 #include "imu_flags.hpp"
+#include "input_flags.hpp"
 
 namespace fogcal::cli {
 
@@ -27,12 +28,14 @@ struct CalibrateArgs {
   ProgressFlags progress;
   NoiseFlags noise;
   AccelNoiseFlags accel_noise;
+  InputFlags input;
   calib::ImuCalibrationOptions o;
 };
 
 void run(CalibrateArgs& a, const CLI::App& sub) {
   declare_outputs({a.json, a.out, a.table}, {}, a.force);
   a.o.sources = calib::SourceSet::parse(a.sources, "--sources");
+  a.o.input = a.input.imu_samples();
   if (!std::isnan(a.lat_deg)) {
     require_in_range("--lat", a.lat_deg, -90.0, 90.0);
     require_in_range("--height", a.height_m, -1e4, 1e5);
@@ -67,10 +70,11 @@ void register_calibrate(CLI::App& app) {
       "calibrate",
       "Calibrate gyros and accelerometers from one hand-rotated multi-position log (no "
       "turntable): Earth-rate norm, verticals and the rotations between the dwells");
-  sub->add_option("FILE", a->file, "Samples CSV (t,Ngx,Ngy,Ngz,ax,ay,az) or IMU log")
+  sub->add_option("FILE", a->file,
+                  "Samples CSV (t,Ngx,Ngy,Ngz,ax,ay,az), delimited CSV (csv) or IMU log")
       ->required()
       ->check(CLI::ExistingFile);
-  add_imu_input_options(*sub, a->o.input);
+  a->input.add(*sub);
   sub->add_option("--lat", a->lat_deg, "Latitude, deg (default: the log header's)");
   sub->add_option("--height", a->height_m, "Height above the ellipsoid, m")->capture_default_str();
   sub->add_option("--gravity", a->gravity_mps2,
