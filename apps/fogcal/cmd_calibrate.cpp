@@ -72,7 +72,12 @@ void register_calibrate(CLI::App& app) {
                   "Preset IMU coefficients JSON {gyro, accel} (start and held values; default: "
                   "ideal triads)")
       ->check(CLI::ExistingFile);
-  sub->add_option("--min-dwell", a->o.dwells.min_dwell_s, "Shortest dwell averaged, s")
+  sub->add_option("--min-dwell", a->o.dwells.min_dwell_s,
+                  "Shortest dwell averaged, s (shorter ones are dropped, with a warning)")
+      ->capture_default_str();
+  sub->add_option("--max-gap", a->o.dwells.max_gap_s,
+                  "Longest time step inside a dwell, s; a longer one splits the dwell (default "
+                  "0: 5 sample intervals)")
       ->capture_default_str();
   add_enum(*sub, "--weights", a->o.solve.lm.weighting, calib::kWeightingNames,
            "Full covariance (generalised least squares), variances only, or none");

@@ -214,6 +214,12 @@ ImuCalibrationReport calibrate_imu(const ImuDwellData& data, const ImuCalibratio
   r.sources = o.sources;
   r.dwells_count = data.size();
   r.transitions_count = static_cast<int>(data.transitions.size());
+  // What the cutting dropped or split; dropped turns matter only to the rotation source.
+  r.warnings = data.warnings;
+  if (o.sources.rotation) {
+    r.warnings.insert(r.warnings.end(), data.transition_warnings.begin(),
+                      data.transition_warnings.end());
+  }
   if (data.size() < o.dwells.min_dwells) {
     throw_input_error(
         data.source, 0,

@@ -176,11 +176,21 @@ std::vector<double> default_dwell_grid() {
 }
 
 void PlanOptions::validate() const {
+  // The norm alone fits the 9 combinations of an ellipsoid: 9 attitudes at least. With the
+  // vertical or the rotations, any schedule of a few dwells: the rank analysis says what it
+  // determines (the rest is held, as calibrate holds it).
+  const bool norm_only = sources == SourceSet::only_norm();
+  const std::size_t floor =
+      norm_only ? 9 : static_cast<std::size_t>(DwellExtractionOptions{}.min_dwells);
   for (const auto& s : sets) {
-    if (s.attitudes.size() < 9) {
-      throw_option_error("positions", fmt::format("attitude set '{}' has {} attitudes; at least "
-                                                  "9 are needed",
-                                                  s.name, s.attitudes.size()));
+    if (s.attitudes.size() < floor) {
+      throw_option_error(
+          "positions",
+          fmt::format("attitude set '{}' has {} attitudes; at least {} are needed{}", s.name,
+                      s.attitudes.size(), floor,
+                      norm_only ? " for the norm alone (the 9 combinations it determines); with "
+                                  "--sources norm,vertical,rotation fewer can do"
+                                : ""));
     }
   }
   preset.validate("preset");

@@ -101,6 +101,27 @@ double nominal_interval(const std::vector<double>& t, std::string_view source) {
   return sum / static_cast<double>(n);
 }
 
+std::vector<TimeGap> find_time_gaps(const std::vector<double>& t, double dt_s) {
+  std::vector<TimeGap> gaps;
+  for (std::size_t k = 1; k < t.size(); ++k) {
+    const double step = t[k] - t[k - 1];
+    if (!(step > 1.5 * dt_s)) continue;
+    const auto rows = static_cast<std::size_t>(std::max(2.0, std::round(step / dt_s)));
+    gaps.push_back({k, t[k - 1] - t.front(), step, rows - 1});
+  }
+  return gaps;
+}
+
+std::string describe_time_gaps(const std::vector<TimeGap>& gaps) {
+  if (gaps.empty()) return {};
+  std::size_t missing = 0;
+  for (const TimeGap& g : gaps) missing += g.missing;
+  return fmt::format(
+      "the log misses {} row(s) in {} gap(s) (time steps longer than 1.5 sample intervals), the "
+      "first {:.6g} s long after t = {:.10g} s (sample {})",
+      missing, gaps.size(), gaps.front().step_s, gaps.front().t_s, gaps.front().index + 1);
+}
+
 ImuSamples imu_samples_from_log(SampleLog log, const ImuSamplesOptions& o) {
   o.validate();
   ImuSamples s;

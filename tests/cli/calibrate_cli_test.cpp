@@ -180,27 +180,56 @@ TEST(CalibrateCli, NoAccelerometerColumnsMeansTheNormOnly) {
   EXPECT_TRUE(j["accel"].is_null());
 }
 
-TEST(CalibrateCli, FewerThanNineDwells) {
+TEST(CalibrateCli, AnyDwellCountTheRankDetermines) {
   const Logs& L = Logs::get();
   std::vector<std::string> lines = L.csv_lines();
-  lines.resize(1 + L.sim.schedule.dwell_start[8] - 5);  // header, 8 dwells and a turn
-  expect_refused(L.write_lines("eight.csv", lines), "", {"8 static dwell(s) found", "at least 9"});
+  // 8 dwells (and a turn's start): no fixed count refuses them; the rank says what is held.
+  lines.resize(1 + L.sim.schedule.dwell_start[8] - 5);
+  const nlohmann::json j = calibrate_json(L.write_lines("eight.csv", lines), "");
+  ASSERT_FALSE(j.empty());
+  EXPECT_EQ(j["dwells"].size(), 8u);
+  EXPECT_EQ(j["transitions"].size(), 7u);
+  EXPECT_GT(j["observable"]["rank"].get<int>(), 12);
+  // Two dwells are below the floor of the maths.
+  lines.resize(1 + L.sim.schedule.dwell_start[2] - 5);
+  expect_refused(L.write_lines("two.csv", lines), "",
+                 {"2 usable static dwell(s) found", "at least 3"});
 }
 
-TEST(CalibrateCli, GapOrRateChangeInATransition) {
+TEST(CalibrateCli, GapOrRateChangeInATransitionDropsThatTurnOnly) {
   const Logs& L = Logs::get();
   std::vector<std::string> lines = L.csv_lines();
   const std::size_t mid = 1 + L.mid_turn(3);
   std::vector<std::string> gap = lines;
   gap.erase(gap.begin() + static_cast<long>(mid), gap.begin() + static_cast<long>(mid + 5));
-  expect_refused(L.write_lines("gap.csv", gap), "", {"a gap or a sample-rate change"});
+  CliRun r;
+  nlohmann::json j = calibrate_json(L.write_lines("gap.csv", gap), "", &r);
+  ASSERT_FALSE(j.empty());
+  EXPECT_EQ(j["transitions"].size(), 22u);
+  const std::string w = j["warnings"].dump();
+  EXPECT_NE(w.find("the turn from dwell P04 to dwell P05"), std::string::npos) << w;
+  EXPECT_NE(w.find("a gap or a sample-rate change"), std::string::npos) << w;
+  EXPECT_NE(w.find("misses 5 row(s)"), std::string::npos) << w;
+  EXPECT_NE(r.output.find("warning: the turn from dwell P04"), std::string::npos) << r.output;
+  // The norm and the vertical need no turns: the gap is no concern of theirs.
+  for (const char* sources : {"norm", "norm,vertical"}) {
+    j = calibrate_json(L.write_lines("gap.csv", gap), std::string("--sources ") + sources, &r);
+    ASSERT_FALSE(j.empty());
+    EXPECT_TRUE(j["warnings"].empty()) << sources << ": " << j["warnings"].dump();
+    EXPECT_EQ(r.output.find("warning:"), std::string::npos) << r.output;
+  }
   // Every other sample dropped through transition 5: 25 Hz where the log is at 50 Hz.
   std::vector<std::string> slow;
   const std::size_t a = 1 + L.mid_turn(5) - 20, b = a + 40;
   for (std::size_t i = 0; i < lines.size(); ++i) {
     if (i < a || i >= b || (i - a) % 2 == 0) slow.push_back(lines[i]);
   }
-  expect_refused(L.write_lines("rate.csv", slow), "", {"sample-rate change", "0.04 s"});
+  j = calibrate_json(L.write_lines("rate.csv", slow), "");
+  ASSERT_FALSE(j.empty());
+  EXPECT_EQ(j["transitions"].size(), 22u);
+  EXPECT_NE(j["warnings"].dump().find("P06 to dwell P07 has a time step of 0.04 s"),
+            std::string::npos)
+      << j["warnings"].dump();
 }
 
 TEST(CalibrateCli, DwellsTooShortToAverage) {
@@ -209,7 +238,7 @@ TEST(CalibrateCli, DwellsTooShortToAverage) {
   const CliRun sim =
       run_cli("simulate static --samples --rotations --dwell 12 --rate 20 --out " + log.string());
   ASSERT_EQ(sim.exit_code, 0) << sim.output;
-  expect_refused(log, "", {"needed to average a dwell", "--min-dwell"});
+  expect_refused(log, "", {"0 usable static dwell(s)", "--min-dwell"});
 }
 
 TEST(CalibrateCli, UnknownFormat) {

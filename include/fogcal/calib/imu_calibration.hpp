@@ -8,8 +8,10 @@
 ///
 /// In order it
 ///  1. reads the log (io/imu_samples.hpp) and cuts it into dwells and transitions
-///     (io/imu_dwells.hpp) — InputError for an unreadable log, fewer than 9 dwells, dwells too
-///     short to average, transitions with gaps or a sample-rate change;
+///     (io/imu_dwells.hpp) — InputError for an unreadable log or fewer than 3 usable dwells;
+///     dwells shorter than --min-dwell are dropped, dwells with a gap split, turns with a gap
+///     dropped (warnings; the dropped turns only when the rotation source is used), missing
+///     rows reported;
 ///  2. checks the sources against the data: `vertical` and `rotation` need accelerometers (a log
 ///     without them calibrates the gyro by the norm only, `--sources norm`, and is refused
 ///     otherwise, saying so), `rotation` needs the transitions' samples; checks the units (the

@@ -9,14 +9,25 @@
 /// `segments.min_duration_s` long, trimmed by one window at both ends: the averaged part is
 /// truly static). Means: robust_mean (median, outlier rejection) per triad.
 ///
-/// Transition k -> k+1: the samples from `margin_samples` before the end of dwell k's averaged
-/// part to `margin_samples` after the start of dwell k+1's, i.e. it starts and ends inside the
-/// static parts so that no motion is lost; plus the sample before it (the coning term's
-/// history). Every time step inside it must be the nominal interval +-`step_tolerance`: a gap or
-/// a sample-rate change there would lose or mis-scale part of the rotation.
+/// Gaps: a time step longer than `max_gap_s` (default 5 nominal intervals) inside a dwell splits
+/// it into pieces labelled `<label>.1`, `<label>.2` ... (each a dwell of its own when long
+/// enough); smaller missing stretches inside a dwell are harmless (the mean does not need every
+/// sample).
 ///
-/// Refused (InputError naming the file and saying what was expected): fewer than `min_dwells`
-/// dwells, a dwell shorter than `min_dwell_s`, a transition with a gap or a rate change.
+/// Short dwells: a dwell (or piece) whose averaged part is shorter than `min_dwell_s` is
+/// dropped, with a warning naming it; the dwells that are kept weigh by their length (the noise
+/// model of calib/imu_problem.hpp uses dwell_s). The log is refused only when fewer than
+/// `min_dwells` dwells remain; whether they determine the model is the rank analysis' business
+/// (calib/imu_least_squares.hpp), not a fixed count's.
+///
+/// Transition between consecutive kept dwells a -> b: the samples from `margin_samples` before
+/// the end of a's averaged part to `margin_samples` after the start of b's, i.e. it starts and
+/// ends inside the static parts so that no motion is lost (across a dropped short dwell it
+/// integrates through that dwell: still one rotation from a to b); plus the sample before it
+/// (the coning term's history). Every time step inside it must be the nominal interval
+/// +-`step_tolerance`: a transition with a gap or a rate change would lose or mis-scale part of
+/// the rotation and is dropped, with a warning in `transition_warnings` (only the rotation
+/// source uses transitions; a gap that split a dwell is not reported twice).
 #pragma once
 
 #include <cstddef>
@@ -42,7 +53,7 @@ struct ImuDwell {
   std::size_t begin = 0, end = 0;                   ///< averaged samples [begin, end) of the log
 };
 
-/// The gyro samples of the transition from dwell `from` to dwell `from + 1`.
+/// The gyro samples of the transition from dwell `from` to dwell `from + 1` (of the kept dwells).
 struct ImuTransition {
   int from = 0;
   double start_s = 0.0;  ///< start of the first integrated sample interval, s from the log start
@@ -62,9 +73,15 @@ struct ImuDwellData {
   double dt_s = 0.0;
   std::optional<Geodetic> site;  ///< from the log header, when it has one
   std::vector<ImuDwell> dwells;  ///< in time order
-  /// Between consecutive dwells, in order (transitions[k].from == k); empty when the data come
-  /// without samples (means only).
+  /// Between consecutive dwells, in order of `from` (at most one per pair; a pair whose
+  /// transition was dropped has none); empty when the data come without samples (means only).
   std::vector<ImuTransition> transitions;
+  /// What the cutting dropped or split (short dwells, dwells split at a gap), one sentence
+  /// each: calibration reports them as warnings.
+  std::vector<std::string> warnings;
+  /// Transitions dropped for a gap or a rate change: warnings only where the rotation source
+  /// is used.
+  std::vector<std::string> transition_warnings;
 
   int size() const { return static_cast<int>(dwells.size()); }
   /// InputError naming `source` when the arrays disagree (transition order, sample counts).
@@ -73,11 +90,17 @@ struct ImuDwellData {
 
 struct DwellExtractionOptions {
   StaticSegmentOptions segments;  ///< the detector, for logs without labels
-  double min_dwell_s = 30.0;      ///< shorter dwells cannot be averaged: refused
-  int min_dwells = 9;
+  double min_dwell_s = 30.0;      ///< shorter dwells (or pieces) are dropped, with a warning
+  /// Fewer kept dwells: refused. A floor only (one dwell has no attitude change, two give one
+  /// turn); what the dwells determine is decided by the rank analysis.
+  int min_dwells = 3;
+  /// A longer time step inside a dwell splits it, s; 0: 5 nominal sample intervals.
+  double max_gap_s = 0.0;
   int margin_samples = 10;       ///< transition ends inside the static parts, samples
   double step_tolerance = 0.25;  ///< relative deviation of a time step inside a transition
   void validate() const;         ///< OptionError naming the field
+  /// max_gap_s, or its default for the sample interval dt_s.
+  double max_gap_for(double dt_s) const { return max_gap_s > 0.0 ? max_gap_s : 5.0 * dt_s; }
 };
 
 /// Cuts a log into dwells and transitions (see the file comment).

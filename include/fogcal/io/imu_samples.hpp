@@ -81,6 +81,20 @@ struct ImuSamples {
 /// `source` for fewer than 2 stamps or a non-positive median step.
 double nominal_interval(const std::vector<double>& t_s, std::string_view source);
 
+/// A stretch of missing rows: a time step longer than 1.5 nominal intervals.
+struct TimeGap {
+  std::size_t index = 0;    ///< the sample after the gap
+  double t_s = 0.0;         ///< time of the sample before it, s from the start of the log
+  double step_s = 0.0;      ///< the time step across it
+  std::size_t missing = 0;  ///< rows missing: round(step / dt) - 1, at least 1
+};
+
+/// The gaps of a series of time stamps sampled every dt_s, in time order.
+std::vector<TimeGap> find_time_gaps(const std::vector<double>& t_s, double dt_s);
+/// One sentence on the gaps ("the log misses N rows in G gaps ..., the first at t = ...");
+/// empty when there are none.
+std::string describe_time_gaps(const std::vector<TimeGap>& gaps);
+
 /// A samples CSV log in the units `options` declare (taken by value: its arrays are moved).
 ImuSamples imu_samples_from_log(SampleLog log, const ImuSamplesOptions& options);
 /// An IMU log in the units its header states.
