@@ -337,7 +337,7 @@ ImuCalibrationReport calibrate_imu(const ImuDwellData& data, const ImuCalibratio
     d.tilt_arcsec = e.norm() / units::kArcsec;
     d.sigma_arcsec = std::sqrt(c.trace()) / units::kArcsec;
     const double d2 = e.dot(c.ldlt().solve(e));
-    if (d2 > kOutlierSigma * kOutlierSigma) {
+    if (o.sources.rotation && d2 > kOutlierSigma * kOutlierSigma) {  // judged where used
       r.warnings.push_back(fmt::format(
           "transition {} -> {} (t = {:.1f} s): the carried vertical misses the measured one by "
           "{:.3g} arcsec, {:.1f} sigma: motion lost (a gap, a shock, a spike) or a dwell that "
