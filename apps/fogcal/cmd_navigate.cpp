@@ -55,6 +55,9 @@ void run(NavigateArgs& a) {
   progress.finish();
   fmt::print("{}\n{}\n{}", v.runs.front().alignment.summary(), v.runs.front().summary(),
              report::navigate_sets_text(v, sets));
+  if (const std::string w = v.runs.front().gap_warning(); !w.empty()) {
+    fmt::print(stderr, "warning: {}\n", w);
+  }
   if (out) out->commit();
   if (!a.json.empty()) {
     const std::string first = a.coefficients.empty() ? "" : a.coefficients.front();
@@ -95,6 +98,13 @@ void register_navigate(CLI::App& app) {
   sub->add_option("--max-duration-s", a->o.max_duration_s, "Stop after this long (0 = whole log)");
   sub->add_option("--output-interval-s", a->o.output_interval_s, "Trajectory/error interval, s")
       ->capture_default_str();
+  sub->add_option("--max-gap", a->o.max_gap_s,
+                  "Longest gap in the log integrated across without --on-gap bridge, s (default "
+                  "0: 5 sample intervals)")
+      ->capture_default_str();
+  add_enum(*sub, "--on-gap", a->o.on_gap, nav::kOnGapNames,
+           "At a longer gap: refuse the log, or bridge it (integrate across with the gap's time "
+           "step, with a warning)");
   sub->add_flag("--no-prediction", a->no_prediction,
                 "Skip the linear model (12 extra navigations of the first set)");
   sub->add_option("--out", a->out, "Trajectory CSV to write (one set; reference CSV layout)");

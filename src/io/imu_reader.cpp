@@ -41,11 +41,13 @@ std::string TimeStepCheck::check(double t) {
       what = fmt::format("time {} does not increase (previous {})", t, prev_);
     } else if (dt_s_ <= 0.0) {
       dt_s_ = step;  // learnt from the first step
-    } else if (step > 1.5 * dt_s_ || step < 0.5 * dt_s_) {
+    } else if (step < 0.5 * dt_s_) {
       what = fmt::format(
-          "time step {:.6g} s from {} is not the sample interval {} s (a gap, a "
-          "rate change or a wrong dt_s)",
+          "time step {:.6g} s from {} is shorter than the sample interval {} s (a rate change or "
+          "a wrong dt_s)",
           step, prev_, dt_s_);
+    } else if (step > 1.5 * dt_s_) {
+      ++gaps_;  // missing rows: the consumers judge them (calibrate reports, navigate refuses)
     }
   }
   prev_ = t;

@@ -27,7 +27,7 @@ class PsinsTextReader : public ImuReader {
     header_.kind = ImuKind::increment;
     header_.gyro_unit = GyroUnit::rad;
     header_.accel_unit = AccelUnit::mps;
-    double head[3][6] = {};
+    double head[3][7] = {};
     for (int r = 0; r < 3; ++r) {
       if (!next_row(head[r])) {
         throw_input_error(header_.source, 0,
@@ -56,15 +56,22 @@ class PsinsTextReader : public ImuReader {
     header_.pos0 = Geodetic::from_degrees(head[1][0], head[1][1], head[1][2]);
     header_.gravity_mps2 = g_;
     t0_ = head[1][3];
+    header_done_ = true;
+    steps_ = io::detail::TimeStepCheck(header_.dt_s);
   }
 
   double fraction_read() const override { return scan_.fraction_read(); }
 
   bool read(ImuChunk& chunk, std::size_t max_samples) override {
     chunk.reset(max_samples);
-    double r[6];
+    double r[7];
     while (chunk.size() < max_samples && next_row(r)) {
-      const double t = t0_ + static_cast<double>(samples_ + chunk.size() + 1) * header_.dt_s;
+      // Without a time column the rows are taken as uninterrupted (missing rows are invisible).
+      const double t =
+          timed_ ? r[6] : t0_ + static_cast<double>(samples_ + chunk.size() + 1) * header_.dt_s;
+      if (timed_) {
+        if (const std::string what = steps_.check(t); !what.empty()) scan_.fail(what);
+      }
       Eigen::Vector3d g, a;
       for (int i = 0; i < 3; ++i) {
         g[i] = r[i] * scale_[i] * units::kArcsec;
@@ -78,7 +85,8 @@ class PsinsTextReader : public ImuReader {
   }
 
  private:
-  // The next non-comment row of 6 numbers; false at the end of the file.
+  // The next non-comment row of 6 numbers (7 with a time column after the header: every sample
+  // row then has one); false at the end of the file.
   bool next_row(double* v) {
     std::string_view line;
     while (scan_.next(line)) {
@@ -90,12 +98,16 @@ class PsinsTextReader : public ImuReader {
         if (!io::detail::parse_double(fields_[i], x)) {
           scan_.fail_at(fields_[i], fmt::format("expected numbers, found '{}'", fields_[i]));
         }
-        if (i < 6) v[i] = x;
+        if (i < 7) v[i] = x;
       }
-      if (fields_.size() != 6) {
-        scan_.fail(fmt::format("expected 6 fields, found {}{}", fields_.size(),
+      // Header rows hold 6 numbers; sample rows 6, or 7 with the time (s) last, in every row.
+      if (header_done_ && samples_seen_ == 0) timed_ = fields_.size() == 7;
+      const std::size_t expected = timed_ ? 7 : 6;
+      if (fields_.size() != expected) {
+        scan_.fail(fmt::format("expected {} fields, found {}{}", expected, fields_.size(),
                                scan_.unterminated() ? " (truncated last line)" : ""));
       }
+      if (header_done_) ++samples_seen_;
       return true;
     }
     return false;
@@ -106,6 +118,10 @@ class PsinsTextReader : public ImuReader {
   double scale_[6] = {};
   double g_ = 0.0;
   double t0_ = 0.0;
+  bool header_done_ = false;
+  bool timed_ = false;  ///< the sample rows carry a 7th column, the time (s)
+  std::size_t samples_seen_ = 0;
+  io::detail::TimeStepCheck steps_;
 };
 
 class PsinsBinaryReader : public ImuReader {

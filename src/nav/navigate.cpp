@@ -19,6 +19,7 @@ void NavigateOptions::validate() const {
   mechanisation.validate();
   require_positive("output_interval_s", output_interval_s);
   require_in_range("max_duration_s", max_duration_s, 0.0, 1e9);
+  require_in_range("max_gap_s", max_gap_s, 0.0, 1e6);
   if (initial_position) {
     require_in_range("initial_position.lat_deg", initial_position->lat_deg(), -89.9, 89.9);
     require_in_range("initial_position.lon_deg", initial_position->lon_deg(), -360.0, 360.0);
@@ -33,6 +34,14 @@ std::string NavigateResult::summary() const {
       duration_s / units::kHour, samples, to_string(alignment.method), errors.final_m,
       errors.final_m / units::kNauticalMile, errors.final_north_m, errors.final_east_m,
       errors.max_m, error_reference);
+}
+
+std::string NavigateResult::gap_warning() const {
+  if (gaps == 0) return {};
+  return fmt::format(
+      "bridged {} gap(s) in the log ({} missing sample(s), the first after t = {:.10g} s, the "
+      "longest {:.6g} s): integrated across with their time steps, the motion during them unseen",
+      gaps, missing_samples, first_gap_t_s, longest_gap_s);
 }
 
 Compensator::Compensator(const ImuHeader& header, const Coefficients* gyro,
@@ -94,6 +103,9 @@ ImuLog compensate_log(const RawImuLog& log, const Coefficients* gyro, std::size_
 
 namespace {
 
+// A time step longer than this many sample intervals is a gap (missing samples).
+constexpr double kGapSteps = 1.5;
+
 // One coefficient set's navigation, fed sample by sample.
 class SetRun {
  public:
@@ -142,7 +154,14 @@ class SetRun {
             double dt_nominal, bool first_sample) {
     if (done()) return;
     const double T = first_sample ? dt_nominal : t - t_prev;
-    comp_.apply(g, a, T, dth_, dv_);
+    if (T > kGapSteps * dt_nominal) {
+      // A bridged gap: the sample's rate held across it (increments cover one interval).
+      comp_.apply(g, a, dt_nominal, dth_, dv_);
+      dth_ *= T / dt_nominal;
+      dv_ *= T / dt_nominal;
+    } else {
+      comp_.apply(g, a, T, dth_, dv_);
+    }
     mech_->update(dth_, dv_, T);
     ++count_;
     recorded_last_ = count_ % every_ == 0;
@@ -199,6 +218,53 @@ class SetRun {
   Eigen::Vector3d dv_ = Eigen::Vector3d::Zero();
 };
 
+// The gaps of the stream, checked once before the sets navigate a block: bridged up to the
+// limit, refused beyond it unless told to bridge.
+class GapWatch {
+ public:
+  GapWatch(const ImuHeader& h, const NavigateOptions& o)
+      : source_(h.source),
+        dt_(h.dt_s),
+        max_(o.max_gap_s > 0.0 ? o.max_gap_s : 5.0 * h.dt_s),
+        bridge_(o.on_gap == OnGap::bridge) {}
+
+  // Steps of t[from..] after the stamp `prev`.
+  void check(const std::vector<double>& t, std::size_t from, double prev) {
+    for (std::size_t k = from; k < t.size(); prev = t[k], ++k) {
+      const double step = t[k] - prev;
+      if (step > kGapSteps * dt_) add(prev, step);
+    }
+  }
+  void fill(NavigateResult& r) const {
+    r.gaps = gaps_;
+    r.missing_samples = missing_;
+    r.first_gap_t_s = first_t_;
+    r.longest_gap_s = longest_;
+  }
+
+ private:
+  void add(double t, double step) {
+    if (step > max_ && !bridge_) {
+      throw_input_error(
+          source_, 0,
+          fmt::format("a gap of {:.6g} s after t = {:.10g} s (the sample interval is {:.6g} s, "
+                      "--max-gap {:.3g} s): navigation cannot integrate motion it did not see; "
+                      "give --on-gap bridge to integrate across the gaps with their time steps "
+                      "(with a warning), or cut the log there",
+                      step, t, dt_, max_));
+    }
+    if (gaps_++ == 0) first_t_ = t;
+    missing_ += static_cast<std::size_t>(std::max(1.0, std::round(step / dt_) - 1.0));
+    longest_ = std::max(longest_, step);
+  }
+
+  std::string source_;
+  double dt_, max_;
+  bool bridge_;
+  std::size_t gaps_ = 0, missing_ = 0;
+  double first_t_ = 0.0, longest_ = 0.0;
+};
+
 }  // namespace
 
 std::vector<NavigateResult> navigate_stream(ImuReader& reader,
@@ -233,6 +299,8 @@ std::vector<NavigateResult> navigate_stream(ImuReader& reader,
   if (progress) progress(reader.fraction_read());
   if (window.size() < 2) throw_input_error(h.source, 0, "too few samples to navigate");
   const double t_first = window.t_s.front() - h.dt_s;  // start of the first interval
+  GapWatch gaps(h, opt);
+  gaps.check(window.t_s, 1, window.t_s.front());
 
   // Initial position and reference attitude.
   Geodetic pos0;
@@ -295,6 +363,7 @@ std::vector<NavigateResult> navigate_stream(ImuReader& reader,
   };
   auto feed = [&](std::size_t from) {
     const double t0 = t_last;
+    gaps.check(chunk.t_s, from, t0);
     tbb::parallel_for(std::size_t{0}, runs.size(), [&](std::size_t i) {
       double tp = t0;
       for (std::size_t k = from; k < chunk.size(); ++k) {
@@ -319,6 +388,7 @@ std::vector<NavigateResult> navigate_stream(ImuReader& reader,
   for (auto& r : runs) {
     out.push_back(r.finish());
     out.back().wall_s = wall;
+    gaps.fill(out.back());
     if (out.back().samples == 0) {
       // "final error 0.00 m" after navigating nothing would be a silent wrong answer.
       throw_input_error(h.source, 0,

@@ -26,6 +26,13 @@ nlohmann::ordered_json navigate_json(const nav::NavigateResult& r) {
   j["final_north_error_m"] = r.errors.final_north_m;
   j["final_east_error_m"] = r.errors.final_east_m;
   j["error_reference"] = r.error_reference;
+  j["gaps_bridged"] = {{"count", r.gaps},
+                       {"missing_samples", r.missing_samples},
+                       {"first_after_t_s", r.gaps > 0 ? nlohmann::ordered_json(r.first_gap_t_s)
+                                                      : nlohmann::ordered_json(nullptr)},
+                       {"longest_s", r.longest_gap_s}};
+  j["warnings"] = nlohmann::ordered_json::array();
+  if (r.gaps > 0) j["warnings"].push_back(r.gap_warning());
   j["wall_s"] = r.wall_s;
   return j;
 }

@@ -1,7 +1,9 @@
 // fogcal calibrate end to end: the samples CSV, the PSINS text and binary logs of one simulated
 // hand-rotated experiment give the same calibration; the bad inputs of issue 10 are refused
 // with one error naming the file, and nothing is written.
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -28,6 +30,7 @@ struct Logs {
   RotationSimOptions o;
   RotationSimResult sim;
   fs::path csv, bin32, bin64, imu;
+  ImuLog si;  ///< what the PSINS logs hold
 
   Logs() {
     o.schedule.dwell_s = 40.0;
@@ -41,7 +44,7 @@ struct Logs {
     RawImuLog raw = raw_imu_log(sim);
     for (int i = 0; i < 3; ++i) raw.gyro.row(i) /= o.gyro_truth[Kgx + i];
     raw.gyro_unit = GyroUnit::dph;
-    const ImuLog si = si_increments(raw);
+    si = si_increments(raw);
     bin32 = dir / "rot32.dat";
     bin64 = dir / "rot64.dat";
     imu = dir / "rot.imu";
@@ -160,6 +163,40 @@ TEST(CalibrateCli, PsinsTextAndBinaryLogsGiveTheSameCalibration) {
     EXPECT_NEAR(static_cast<double>(txt["accel"][k]), static_cast<double>(b64["accel"][k]), 0.5 * s)
         << k;
   }
+}
+
+TEST(CalibrateCli, MissingRowsInAPsinsBinaryLogAreReported) {
+  const Logs& L = Logs::get();
+  // 500 records (10 s) taken out of the middle of dwell P10: its time column shows the gap.
+  const RotationSchedule& s = L.sim.schedule;
+  const auto a = static_cast<Eigen::Index>(s.dwell_start[9] + s.dwell_samples / 2 - 250);
+  ImuLog gap = L.si;
+  const Eigen::Index n = gap.dtheta_rad.cols(), tail = n - a - 500;
+  gap.dtheta_rad.middleCols(a, tail) = L.si.dtheta_rad.rightCols(tail);
+  gap.dv_mps.middleCols(a, tail) = L.si.dv_mps.rightCols(tail);
+  gap.dtheta_rad.conservativeResize(3, n - 500);
+  gap.dv_mps.conservativeResize(3, n - 500);
+  gap.t_s.erase(gap.t_s.begin() + a, gap.t_s.begin() + a + 500);
+  const fs::path log = L.dir / "gap64.dat";
+  write_psins_binary(log, gap, 8, true);
+  const std::string flags = "--format psins-bin64 --min-dwell 10";
+  const nlohmann::json base = calibrate_json(L.bin64, flags);
+  const nlohmann::json j = calibrate_json(log, flags);
+  ASSERT_FALSE(base.empty() || j.empty());
+  const std::string w = j["warnings"].dump();
+  EXPECT_NE(w.find("misses 500 row(s) in 1 gap(s)"), std::string::npos) << w;
+  EXPECT_NE(w.find("dwell S10 ("), std::string::npos) << w;  // split, both pieces 15 s
+  EXPECT_EQ(j["dwells"].size(), 25u);
+  double worst = 0.0;
+  for (const char* triad : {"gyro", "accel"}) {
+    for (const auto& [k, sd] : base["std"][triad].items()) {
+      if (!sd.is_number()) continue;
+      const double d = std::abs(j[triad][k].get<double>() - base[triad][k].get<double>());
+      worst = std::max(worst, d / sd.get<double>());
+    }
+  }
+  std::printf("PSINS binary, 500 records missing: %.3f std from the gap-free result\n", worst);
+  EXPECT_LT(worst, 1.5);
 }
 
 TEST(CalibrateCli, NoAccelerometerColumnsMeansTheNormOnly) {

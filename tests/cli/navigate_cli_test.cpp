@@ -3,6 +3,7 @@
 // navigated with the true and with perturbed coefficients; bad inputs and options fail with an
 // `error:` line and write nothing; the real PSINS ring-laser-gyro log aligns as documented.
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -371,6 +372,50 @@ TEST_F(CliNavigate, BadImuFilesNameTheFileAndLine) {
     expect_failure("navigate " + path("small.csv") + " --align coarse --align-s 1" + outputs,
                    "coefficients", {out, json});
   }
+}
+
+TEST_F(CliNavigate, AGapIsRefusedWithItsTimeUnlessBridged) {
+  // 2 s (100 rows) missing in the middle of the turn.
+  const Scenario sc = scenario();
+  std::vector<std::string> v = lines_of(slurp(dir_ / "imu.csv"));
+  std::size_t first_row = 0;
+  while (v[first_row].rfind("t_s,", 0) != 0) ++first_row;
+  const auto at = static_cast<std::ptrdiff_t>(first_row + 1 + (sc.static_s + 50.0) * sc.rate_hz);
+  const std::string t_before =
+      v[static_cast<std::size_t>(at) - 1].substr(0, v[static_cast<std::size_t>(at) - 1].find(','));
+  v.erase(v.begin() + at, v.begin() + at + 100);
+  spit(dir_ / "gap.csv", join_lines(v));
+  const std::string common = "navigate " + path("gap.csv") + " --align static --align-s " +
+                             fmt::format("{}", sc.align_s) + " --reference " + path("truth.csv") +
+                             " --coefficients " + path("now.json") + " --no-prediction";
+  const fs::path json = dir_ / "gap.json";
+  expect_failure(common + " --json " + json.string(), "after t = " + t_before + " s", {json});
+  const auto refused = run_cli(common);
+  EXPECT_NE(refused.output.find("--on-gap bridge"), std::string::npos) << refused.output;
+  // Bridged: integrated across, said so on stderr and in the JSON, close to the gap-free run.
+  const auto r = run_cli(common + " --on-gap bridge --json " + json.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("warning: bridged 1 gap(s) in the log (100 missing sample(s)"),
+            std::string::npos)
+      << r.output;
+  const nlohmann::json j = nlohmann::json::parse(slurp(json));
+  EXPECT_EQ(j["gaps_bridged"]["count"], 1);
+  EXPECT_EQ(j["gaps_bridged"]["missing_samples"], 100);
+  EXPECT_EQ(j["warnings"].size(), 1u);
+  const auto base = run_cli("navigate " + path("imu.csv") + " --align static --align-s " +
+                            fmt::format("{}", sc.align_s) + " --reference " + path("truth.csv") +
+                            " --coefficients " + path("now.json") + " --no-prediction --json " +
+                            path("nogap.json"));
+  ASSERT_EQ(base.exit_code, 0) << base.output;
+  const nlohmann::json b = nlohmann::json::parse(slurp(path("nogap.json")));
+  EXPECT_TRUE(b["warnings"].empty());
+  const double d = std::abs(j["final_position_error_m"].get<double>() -
+                            b["final_position_error_m"].get<double>());
+  std::printf("bridged 2 s gap in the turn: final error %.3f m vs %.3f m gap-free\n",
+              j["final_position_error_m"].get<double>(), b["final_position_error_m"].get<double>());
+  EXPECT_LT(d, 1.0);
+  // A larger --max-gap lets it through without asking.
+  EXPECT_EQ(run_cli(common + " --max-gap 3").exit_code, 0);
 }
 
 TEST_F(CliNavigate, BadOptionsFailWithoutOutput) {

@@ -1,5 +1,6 @@
 // The navigation formats: fogcal IMU CSV, reference CSV, FRD increments text. Round trips and
-// bad inputs (truncated, non-monotonic time, gaps, NaN) naming file:line.
+// bad inputs (truncated, non-monotonic time, too short steps, NaN) naming file:line; gaps
+// (missing rows) pass to the consumers.
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -88,8 +89,11 @@ TEST_F(NavFormats, ImuCsvBadInputsNameTheLine) {
         read_imu_csv(write("b.csv", kHead + ok + "0.02,1,2,3,0,0,9.8\n0.02,1,2,3,0,0,9.8\n"));
       },
       "b.csv:5");
-  expect_error([&] { read_imu_csv(write("c.csv", kHead + ok + "0.05,1,2,3,0,0,9.8\n")); },
+  // A step much shorter than the interval is refused; a gap (missing rows) is passed on to the
+  // consumers, which judge it (calibrate reports it, navigate refuses or bridges it).
+  expect_error([&] { read_imu_csv(write("c.csv", kHead + ok + "0.013,1,2,3,0,0,9.8\n")); },
                "c.csv:4");
+  EXPECT_EQ(read_imu_csv(write("g.csv", kHead + ok + "0.05,1,2,3,0,0,9.8\n")).size(), 2u);
   expect_error([&] { read_imu_csv(write("d.csv", kHead + ok + "0.02,nan,2,3,0,0,9.8\n")); },
                "d.csv:4");
   expect_error([&] { read_imu_csv(write("e.csv", kHead + ok + "0.02,1,2,3,0,0,9.8e")); },
@@ -182,8 +186,9 @@ TEST_F(NavFormats, IncrementsTextBadInputs) {
   const std::string ok = "0.01 0 0 0 0 0 -0.098\n0.02 0 0 0 0 0 -0.098\n";
   expect_error([&] { read_increments_text(write("a.txt", ok + "0.02 0 0 0 0 0 -0.098\n")); },
                "a.txt:3");
-  expect_error([&] { read_increments_text(write("b.txt", ok + "0.05 0 0 0 0 0 -0.098\n")); },
+  expect_error([&] { read_increments_text(write("b.txt", ok + "0.022 0 0 0 0 0 -0.098\n")); },
                "b.txt:3");
+  EXPECT_EQ(read_increments_text(write("g.txt", ok + "0.05 0 0 0 0 0 -0.098\n")).size(), 3u);
   expect_error([&] { read_increments_text(write("c.txt", ok + "0.03 0 inf 0 0 0 -0.098\n")); },
                "c.txt:3");
   expect_error([&] { read_increments_text(write("d.txt", ok + "0.03 0 0 0 0")); }, "truncated");

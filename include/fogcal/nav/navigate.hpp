@@ -12,6 +12,12 @@
 ///   dtheta_k = w_k T_k (rad).
 /// Accelerometers are used as stored (m/s^2 * T_k or m/s).
 ///
+/// Gaps (time steps longer than 1.5 nominal intervals: missing rows): up to `max_gap_s` they are
+/// bridged; a longer one refuses the log (InputError with the gap's time) unless `on_gap` is
+/// `bridge`. Bridging integrates across a gap with its own time step, holding the rate of the
+/// sample after it (rates x T; increments x T / dt): the motion during the gap is not seen, and
+/// the result says how many gaps were bridged (gap_warning()).
+///
 /// Errors: against the reference (GNSS/DGPS or truth) when given, else against the initial
 /// position (a static run does not move).
 #pragma once
@@ -24,6 +30,7 @@
 
 #include <Eigen/Core>
 
+#include "fogcal/core/enum_names.hpp"
 #include "fogcal/io/imu_log.hpp"
 #include "fogcal/io/imu_reader.hpp"
 #include "fogcal/io/trajectory_log.hpp"
@@ -35,6 +42,11 @@
 #include "fogcal/nav/metrics.hpp"
 
 namespace fogcal::nav {
+
+/// What navigation does at a gap longer than NavigateOptions::max_gap_s.
+enum class OnGap { refuse, bridge };
+inline constexpr EnumTable<OnGap, 2> kOnGapNames{
+    {{OnGap::refuse, "refuse"}, {OnGap::bridge, "bridge"}}};
 
 struct NavigateOptions {
   AlignmentOptions alignment;
@@ -50,6 +62,8 @@ struct NavigateOptions {
   /// Keep the trajectory in the result (every output_interval_s). Off: only the errors are kept
   /// and the points go to the sink, so memory stays flat whatever the log length.
   bool keep_trajectory = true;
+  double max_gap_s = 0.0;        ///< longest gap bridged without asking, s; 0: 5 sample intervals
+  OnGap on_gap = OnGap::refuse;  ///< at a longer gap
 
   void validate() const;  ///< OptionError naming the field
 };
@@ -63,8 +77,14 @@ struct NavigateResult {
   double duration_s = 0.0;  ///< navigation time after alignment
   std::size_t samples = 0;  ///< samples navigated
   double wall_s = 0.0;
+  std::size_t gaps = 0;             ///< gaps bridged (time steps over 1.5 sample intervals)
+  std::size_t missing_samples = 0;  ///< the rows they lack
+  double first_gap_t_s = 0.0;       ///< time stamp before the first gap
+  double longest_gap_s = 0.0;
 
   std::string summary() const;  ///< one line
+  /// One sentence on the gaps bridged; empty when there were none.
+  std::string gap_warning() const;
 };
 
 /// Receives the trajectory points of set `set` as they are computed (output_interval_s apart).
