@@ -234,9 +234,14 @@ ImuCalibrationReport calibrate_imu(const ImuDwellData& data, const ImuCalibratio
                     o.sources.name()));
   }
   if (o.sources.rotation && data.transitions.empty()) {
-    throw_input_error(data.source, 0,
-                      "the rotation source needs the samples of the transitions between the "
-                      "dwells, and these data have none");
+    throw_input_error(
+        data.source, 0,
+        data.transition_warnings.empty()
+            ? std::string("the rotation source needs the samples of the transitions between "
+                          "the dwells, and these data have none")
+            : fmt::format("the rotation source has no turn left ({}); --sources norm,vertical "
+                          "needs none",
+                          data.transition_warnings.front()));
   }
   if (!o.site && !data.site) {
     throw_option_error("site", "the latitude of the site is needed (--lat): the log states none");

@@ -175,6 +175,7 @@ ImuDwellData extract_imu_dwells(const ImuSamples& log, const DwellExtractionOpti
   }
   const double max_gap = o.max_gap_for(log.dt_s);
   std::vector<std::size_t> run_of;  // per kept dwell
+  std::size_t dropped = 0;
   for (const Piece& r : split_at_gaps(log, runs, max_gap, d.warnings)) {
     ImuDwell w;
     w.label = r.label;
@@ -187,6 +188,7 @@ ImuDwellData extract_imu_dwells(const ImuSamples& log, const DwellExtractionOpti
           "dwell {} at t = {:.6g} s holds {:.3g} s of static data, less than --min-dwell {:.3g} "
           "s: dropped (the turns on both sides are joined through it)",
           w.label, w.start_s, w.dwell_s, o.min_dwell_s));
+      ++dropped;
       continue;
     }
     w.gyro = robust_mean(log.gyro, w.begin, w.end, o.segments.reject_sigma);
@@ -197,12 +199,13 @@ ImuDwellData extract_imu_dwells(const ImuSamples& log, const DwellExtractionOpti
   if (d.size() < o.min_dwells) {
     throw_input_error(
         log.source, 0,
-        fmt::format("{} usable static dwell(s) found; at least {} are needed (a dwell is a static "
-                    "part of at least {:.3g} s{}, --min-dwell; a longer gap than --max-gap {:.3g} "
-                    "s splits one)",
-                    d.size(), o.min_dwells, std::max(o.min_dwell_s, o.segments.min_duration_s),
-                    log.labels ? ", by the position labels" : ", found by the static detector",
-                    max_gap));
+        fmt::format(
+            "{} usable static dwell(s) found{}; at least {} are needed (a dwell is a "
+            "static part of at least {:.3g} s{}, --min-dwell; a longer gap than --max-gap "
+            "{:.3g} s splits one)",
+            d.size(), dropped > 0 ? fmt::format(" ({} shorter one(s) dropped)", dropped) : "",
+            o.min_dwells, std::max(o.min_dwell_s, o.segments.min_duration_s),
+            log.labels ? ", by the position labels" : ", found by the static detector", max_gap));
   }
   for (int k = 0; k + 1 < d.size(); ++k) {
     std::string why;

@@ -121,6 +121,31 @@ TEST(Planner, VerticalAndRotationSourcesShowWhatTheyBuy) {
               1e-6 * v.sets[0].points[0].scale_factor_ppm);
 }
 
+TEST(Planner, AnyScheduleTheRotationsDetermineIsPlanned) {
+  // The classic 6-position test (the six cube faces): too few for the norm alone, planned with
+  // the vertical and the rotations; the rotations determine every gyro coefficient there.
+  PlanOptions o;
+  o.dwell_s = {200.0};
+  o.sets = {{"six",
+             {Attitude{0, 0, 0}, Attitude{90, 0, 0}, Attitude{180, 0, 0}, Attitude{-90, 0, 0},
+              Attitude{0, 90, 0}, Attitude{0, -90, 0}}}};
+  EXPECT_THROW(plan_experiment(o), OptionError);  // the norm: 9 at least
+  o.sources = SourceSet::all();
+  const PlanResult r = plan_experiment(o);
+  const PlanPoint& p = r.sets[0].points[0];
+  for (double v : p.bound.std_coefficients) EXPECT_TRUE(std::isfinite(v) && v > 0.0) << v;
+  EXPECT_TRUE(std::isnan(p.ladder[0].scale_factor_ppm));  // the norm alone: not all of Kg
+  EXPECT_LT(p.scale_factor_ppm, 1000.0);
+  // Two attitudes are below the floor.
+  o.sets[0].attitudes.resize(2);
+  try {
+    plan_experiment(o);
+    FAIL() << "two attitudes planned";
+  } catch (const OptionError& e) {
+    EXPECT_NE(std::string(e.what()).find("at least 3"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Planner, BadOptionsNameTheField) {
   PlanOptions o;
   o.sets = {{"few", {Attitude{}, Attitude{}}}};
