@@ -26,6 +26,11 @@
 /// every rung, the accelerometer noise `accel_noise`). Each point then also carries the ladder
 /// norm, norm+vertical, norm+vertical+rotation up to the requested set, so that the plan shows
 /// what each source buys at each dwell.
+///
+/// Attitude sets: the norm alone needs at least 9 attitudes (the 9 combinations it determines);
+/// with the vertical or the rotations any set of 3 or more is planned, and what it does not
+/// determine is held as `fogcal calibrate` holds it (its bound NaN), e.g. the classic
+/// 6-position test.
 #pragma once
 
 #include <optional>

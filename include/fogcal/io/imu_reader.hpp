@@ -10,7 +10,9 @@
 ///
 /// `open_imu_reader` picks the format from the name and the first line unless one is given.
 /// Readers check what they read as they go (time steps, field counts, finite values) and throw
-/// InputError naming file:line (binary: the record) at the first fault.
+/// InputError naming file:line (binary: the record) at the first fault. A time step longer than
+/// 1.5 sample intervals (missing rows) is no fault of the file's: it is passed on, and each
+/// consumer judges it (calibrate reports it, navigate refuses or bridges it, allan refuses it).
 #pragma once
 
 #include <cstddef>

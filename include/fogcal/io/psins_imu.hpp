@@ -7,7 +7,9 @@
 ///   2. lat0 (deg) lon0 (deg) h0 (m) t0 (s) sample interval (ms) g (m/s^2)
 ///   3. gyro scale (arcsec/count) x3, accelerometer scale (ug*s/count) x3
 /// then one row per sample of integer counts gx gy gz ax ay az: angle increments (count x gyro
-/// scale) and velocity increments (count x accel scale x 1e-6 x g), body Right-Forward-Up.
+/// scale) and velocity increments (count x accel scale x 1e-6 x g), body Right-Forward-Up;
+/// optionally a 7th column, the time (s) at the end of the sample (the first sample row decides
+/// for the whole file). Without it the times are t0 + k dt and missing rows are invisible.
 ///
 /// Binary (psins-bin32 / psins-bin64): records of 7 little-endian float32 / float64 values,
 /// gyro increments (rad) x3, accelerometer increments (m/s) x3, time (s); no header, the
