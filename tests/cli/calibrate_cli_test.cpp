@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -165,7 +166,7 @@ TEST(CalibrateCli, PsinsTextAndBinaryLogsGiveTheSameCalibration) {
   }
 }
 
-TEST(CalibrateCli, MissingRowsInAPsinsBinaryLogAreReported) {
+TEST(CalibrateCli, MissingRowsInPsinsLogsWithATimeColumnAreReported) {
   const Logs& L = Logs::get();
   // 500 records (10 s) taken out of the middle of dwell P10: its time column shows the gap.
   const RotationSchedule& s = L.sim.schedule;
@@ -197,6 +198,29 @@ TEST(CalibrateCli, MissingRowsInAPsinsBinaryLogAreReported) {
   }
   std::printf("PSINS binary, 500 records missing: %.3f std from the gap-free result\n", worst);
   EXPECT_LT(worst, 1.5);
+
+  // The PSINS text log with its optional time column, the same 500 rows taken out.
+  std::ifstream in(L.imu);
+  std::vector<std::string> timed;
+  std::size_t rows = 0, header = 0;
+  for (std::string l; std::getline(in, l);) {
+    if (l.empty() || l[0] == '%') {
+      timed.push_back(l);
+    } else if (header < 3) {
+      timed.push_back(l);
+      ++header;
+    } else {
+      const std::size_t k = rows++;
+      const auto i = static_cast<Eigen::Index>(k);
+      if (i < a || i >= a + 500) timed.push_back(fmt::format("{} {:.10g}", l, L.si.t_s[k]));
+    }
+  }
+  const fs::path text = L.write_lines("gap.imu", timed);
+  const nlohmann::json t = calibrate_json(text, "--format psins --min-dwell 10");
+  ASSERT_FALSE(t.empty());
+  EXPECT_NE(t["warnings"].dump().find("misses 500 row(s) in 1 gap(s)"), std::string::npos)
+      << t["warnings"].dump();
+  EXPECT_EQ(t["dwells"].size(), 25u);
 }
 
 TEST(CalibrateCli, NoAccelerometerColumnsMeansTheNormOnly) {
