@@ -281,6 +281,12 @@ ImuCalibrationReport calibrate_imu(const ImuDwellData& data, const ImuCalibratio
   r.sources = o.sources;
   r.dwells_count = data.size();
   r.transitions_count = static_cast<int>(data.transitions.size());
+  // What the cutting dropped or split; dropped turns matter only to the rotation source.
+  r.warnings = data.warnings;
+  if (o.sources.rotation) {
+    r.warnings.insert(r.warnings.end(), data.transition_warnings.begin(),
+                      data.transition_warnings.end());
+  }
   if (data.size() < o.dwells.min_dwells) {
     throw_input_error(
         data.source, 0,
@@ -295,9 +301,14 @@ ImuCalibrationReport calibrate_imu(const ImuDwellData& data, const ImuCalibratio
                     o.sources.name()));
   }
   if (o.sources.rotation && data.transitions.empty()) {
-    throw_input_error(data.source, 0,
-                      "the rotation source needs the samples of the transitions between the "
-                      "dwells, and these data have none");
+    throw_input_error(
+        data.source, 0,
+        data.transition_warnings.empty()
+            ? std::string("the rotation source needs the samples of the transitions between "
+                          "the dwells, and these data have none")
+            : fmt::format("the rotation source has no turn left ({}); --sources norm,vertical "
+                          "needs none",
+                          data.transition_warnings.front()));
   }
   if (!o.site && !data.site) {
     throw_option_error("site", "the latitude of the site is needed (--lat): the log states none");

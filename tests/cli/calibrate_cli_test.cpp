@@ -1,13 +1,16 @@
 // fogcal calibrate end to end: the samples CSV, the PSINS text and binary logs of one simulated
 // hand-rotated experiment give the same calibration; the bad inputs of issue 10 are refused
 // with one error naming the file, and nothing is written.
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -28,6 +31,7 @@ struct Logs {
   RotationSimOptions o;
   RotationSimResult sim;
   fs::path csv, bin32, bin64, imu;
+  ImuLog si;  ///< what the PSINS logs hold
 
   Logs() {
     o.schedule.dwell_s = 40.0;
@@ -41,7 +45,7 @@ struct Logs {
     RawImuLog raw = raw_imu_log(sim);
     for (int i = 0; i < 3; ++i) raw.gyro.row(i) /= o.gyro_truth[Kgx + i];
     raw.gyro_unit = GyroUnit::dph;
-    const ImuLog si = si_increments(raw);
+    si = si_increments(raw);
     bin32 = dir / "rot32.dat";
     bin64 = dir / "rot64.dat";
     imu = dir / "rot.imu";
@@ -162,6 +166,63 @@ TEST(CalibrateCli, PsinsTextAndBinaryLogsGiveTheSameCalibration) {
   }
 }
 
+TEST(CalibrateCli, MissingRowsInPsinsLogsWithATimeColumnAreReported) {
+  const Logs& L = Logs::get();
+  // 500 records (10 s) taken out of the middle of dwell P10: its time column shows the gap.
+  const RotationSchedule& s = L.sim.schedule;
+  const auto a = static_cast<Eigen::Index>(s.dwell_start[9] + s.dwell_samples / 2 - 250);
+  ImuLog gap = L.si;
+  const Eigen::Index n = gap.dtheta_rad.cols(), tail = n - a - 500;
+  gap.dtheta_rad.middleCols(a, tail) = L.si.dtheta_rad.rightCols(tail);
+  gap.dv_mps.middleCols(a, tail) = L.si.dv_mps.rightCols(tail);
+  gap.dtheta_rad.conservativeResize(3, n - 500);
+  gap.dv_mps.conservativeResize(3, n - 500);
+  gap.t_s.erase(gap.t_s.begin() + a, gap.t_s.begin() + a + 500);
+  const fs::path log = L.dir / "gap64.dat";
+  write_psins_binary(log, gap, 8, true);
+  const std::string flags = "--format psins-bin64 --min-dwell 10";
+  const nlohmann::json base = calibrate_json(L.bin64, flags);
+  const nlohmann::json j = calibrate_json(log, flags);
+  ASSERT_FALSE(base.empty() || j.empty());
+  const std::string w = j["warnings"].dump();
+  EXPECT_NE(w.find("misses 500 row(s) in 1 gap(s)"), std::string::npos) << w;
+  EXPECT_NE(w.find("dwell S10 ("), std::string::npos) << w;  // split, both pieces 15 s
+  EXPECT_EQ(j["dwells"].size(), 25u);
+  double worst = 0.0;
+  for (const char* triad : {"gyro", "accel"}) {
+    for (const auto& [k, sd] : base["std"][triad].items()) {
+      if (!sd.is_number()) continue;
+      const double d = std::abs(j[triad][k].get<double>() - base[triad][k].get<double>());
+      worst = std::max(worst, d / sd.get<double>());
+    }
+  }
+  std::printf("PSINS binary, 500 records missing: %.3f std from the gap-free result\n", worst);
+  EXPECT_LT(worst, 1.5);
+
+  // The PSINS text log with its optional time column, the same 500 rows taken out.
+  std::ifstream in(L.imu);
+  std::vector<std::string> timed;
+  std::size_t rows = 0, header = 0;
+  for (std::string l; std::getline(in, l);) {
+    if (l.empty() || l[0] == '%') {
+      timed.push_back(l);
+    } else if (header < 3) {
+      timed.push_back(l);
+      ++header;
+    } else {
+      const std::size_t k = rows++;
+      const auto i = static_cast<Eigen::Index>(k);
+      if (i < a || i >= a + 500) timed.push_back(fmt::format("{} {:.10g}", l, L.si.t_s[k]));
+    }
+  }
+  const fs::path text = L.write_lines("gap.imu", timed);
+  const nlohmann::json t = calibrate_json(text, "--format psins --min-dwell 10");
+  ASSERT_FALSE(t.empty());
+  EXPECT_NE(t["warnings"].dump().find("misses 500 row(s) in 1 gap(s)"), std::string::npos)
+      << t["warnings"].dump();
+  EXPECT_EQ(t["dwells"].size(), 25u);
+}
+
 TEST(CalibrateCli, NoAccelerometerColumnsMeansTheNormOnly) {
   const Logs& L = Logs::get();
   std::vector<std::string> lines = L.csv_lines();
@@ -180,27 +241,56 @@ TEST(CalibrateCli, NoAccelerometerColumnsMeansTheNormOnly) {
   EXPECT_TRUE(j["accel"].is_null());
 }
 
-TEST(CalibrateCli, FewerThanNineDwells) {
+TEST(CalibrateCli, AnyDwellCountTheRankDetermines) {
   const Logs& L = Logs::get();
   std::vector<std::string> lines = L.csv_lines();
-  lines.resize(1 + L.sim.schedule.dwell_start[8] - 5);  // header, 8 dwells and a turn
-  expect_refused(L.write_lines("eight.csv", lines), "", {"8 static dwell(s) found", "at least 9"});
+  // 8 dwells (and a turn's start): no fixed count refuses them; the rank says what is held.
+  lines.resize(1 + L.sim.schedule.dwell_start[8] - 5);
+  const nlohmann::json j = calibrate_json(L.write_lines("eight.csv", lines), "");
+  ASSERT_FALSE(j.empty());
+  EXPECT_EQ(j["dwells"].size(), 8u);
+  EXPECT_EQ(j["transitions"].size(), 7u);
+  EXPECT_GT(j["observable"]["rank"].get<int>(), 12);
+  // Two dwells are below the floor of the maths.
+  lines.resize(1 + L.sim.schedule.dwell_start[2] - 5);
+  expect_refused(L.write_lines("two.csv", lines), "",
+                 {"2 usable static dwell(s) found", "at least 3"});
 }
 
-TEST(CalibrateCli, GapOrRateChangeInATransition) {
+TEST(CalibrateCli, GapOrRateChangeInATransitionDropsThatTurnOnly) {
   const Logs& L = Logs::get();
   std::vector<std::string> lines = L.csv_lines();
   const std::size_t mid = 1 + L.mid_turn(3);
   std::vector<std::string> gap = lines;
   gap.erase(gap.begin() + static_cast<long>(mid), gap.begin() + static_cast<long>(mid + 5));
-  expect_refused(L.write_lines("gap.csv", gap), "", {"a gap or a sample-rate change"});
+  CliRun r;
+  nlohmann::json j = calibrate_json(L.write_lines("gap.csv", gap), "", &r);
+  ASSERT_FALSE(j.empty());
+  EXPECT_EQ(j["transitions"].size(), 22u);
+  const std::string w = j["warnings"].dump();
+  EXPECT_NE(w.find("the turn from dwell P04 to dwell P05"), std::string::npos) << w;
+  EXPECT_NE(w.find("a gap or a sample-rate change"), std::string::npos) << w;
+  EXPECT_NE(w.find("misses 5 row(s)"), std::string::npos) << w;
+  EXPECT_NE(r.output.find("warning: the turn from dwell P04"), std::string::npos) << r.output;
+  // The norm and the vertical need no turns: the gap is no concern of theirs.
+  for (const char* sources : {"norm", "norm,vertical"}) {
+    j = calibrate_json(L.write_lines("gap.csv", gap), std::string("--sources ") + sources, &r);
+    ASSERT_FALSE(j.empty());
+    EXPECT_TRUE(j["warnings"].empty()) << sources << ": " << j["warnings"].dump();
+    EXPECT_EQ(r.output.find("warning:"), std::string::npos) << r.output;
+  }
   // Every other sample dropped through transition 5: 25 Hz where the log is at 50 Hz.
   std::vector<std::string> slow;
   const std::size_t a = 1 + L.mid_turn(5) - 20, b = a + 40;
   for (std::size_t i = 0; i < lines.size(); ++i) {
     if (i < a || i >= b || (i - a) % 2 == 0) slow.push_back(lines[i]);
   }
-  expect_refused(L.write_lines("rate.csv", slow), "", {"sample-rate change", "0.04 s"});
+  j = calibrate_json(L.write_lines("rate.csv", slow), "");
+  ASSERT_FALSE(j.empty());
+  EXPECT_EQ(j["transitions"].size(), 22u);
+  EXPECT_NE(j["warnings"].dump().find("P06 to dwell P07 has a time step of 0.04 s"),
+            std::string::npos)
+      << j["warnings"].dump();
 }
 
 TEST(CalibrateCli, DwellsTooShortToAverage) {
@@ -209,7 +299,7 @@ TEST(CalibrateCli, DwellsTooShortToAverage) {
   const CliRun sim =
       run_cli("simulate static --samples --rotations --dwell 12 --rate 20 --out " + log.string());
   ASSERT_EQ(sim.exit_code, 0) << sim.output;
-  expect_refused(log, "", {"needed to average a dwell", "--min-dwell"});
+  expect_refused(log, "", {"0 usable static dwell(s)", "--min-dwell"});
 }
 
 TEST(CalibrateCli, UnknownFormat) {
