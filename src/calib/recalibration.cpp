@@ -138,6 +138,7 @@ RecalibrationReport recalibrate(const StaticData& data, const RecalibrationOptio
   rep.source = data.source;
   rep.unit = data.unit;
   rep.positions = pos.size();
+  rep.warnings = pos.warnings;  // gaps and missing rows of the samples
   rep.preset_given = options.preset.has_value();
   rep.preset = options.preset.value_or(default_preset(data));
   rep.preset.validate("preset");

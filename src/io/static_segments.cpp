@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "fogcal/core/error.hpp"
+#include "fogcal/io/imu_samples.hpp"
 
 namespace fogcal {
 
@@ -17,6 +18,7 @@ void StaticSegmentOptions::validate() const {
   require_positive("segments.min_duration_s", min_duration_s);
   require_in_range("segments.trim_windows", trim_windows, 0, 1000);
   require_positive("segments.reject_sigma", reject_sigma);
+  require_in_range("segments.max_gap_s", max_gap_s, 0.0, 1e6);
 }
 
 namespace {
@@ -193,40 +195,88 @@ std::vector<StaticSegment> detect_static_segments(const Eigen::Matrix<double, Ei
   return out;
 }
 
+namespace {
+
+// Splits the rows of one position at the time steps longer than max_gap between adjacent rows
+// (rows of a label that comes back later are not a gap); names the pieces label.1, label.2 ...
+// and warns. Pieces shorter than min_duration_s are dropped, with a warning.
+std::vector<std::pair<std::string, std::vector<std::size_t>>> split_position(
+    const SampleLog& log, const std::string& label, const std::vector<std::size_t>& rows, double dt,
+    double max_gap, double min_duration_s, std::vector<std::string>& warnings) {
+  std::vector<std::vector<std::size_t>> pieces(1);
+  std::string where;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    if (i > 0 && rows[i] == rows[i - 1] + 1 && log.t_s[rows[i]] - log.t_s[rows[i - 1]] > max_gap) {
+      where += fmt::format("{}{:.3g} s at t = {:.6g} s", where.empty() ? "" : ", ",
+                           log.t_s[rows[i]] - log.t_s[rows[i - 1]],
+                           log.t_s[rows[i - 1]] - log.t_s.front());
+      pieces.emplace_back();
+    }
+    pieces.back().push_back(rows[i]);
+  }
+  std::vector<std::pair<std::string, std::vector<std::size_t>>> out;
+  if (pieces.size() == 1) {
+    out.emplace_back(label, std::move(pieces.front()));
+    return out;
+  }
+  warnings.push_back(
+      fmt::format("position {} has {} gap(s) longer than {:.3g} s ({}): split into {}.1 .. {}.{}",
+                  label, pieces.size() - 1, max_gap, where, label, label, pieces.size()));
+  for (std::size_t p = 0; p < pieces.size(); ++p) {
+    std::string name = fmt::format("{}.{}", label, p + 1);
+    const double length = static_cast<double>(pieces[p].size()) * dt;
+    if (length < min_duration_s) {
+      warnings.push_back(fmt::format("position {} holds {:.3g} s, less than {:.3g} s: dropped",
+                                     name, length, min_duration_s));
+      continue;
+    }
+    out.emplace_back(std::move(name), std::move(pieces[p]));
+  }
+  return out;
+}
+
+}  // namespace
+
 StaticPositions positions_from_samples(const SampleLog& log, const StaticSegmentOptions& o) {
   o.validate();
   if (log.size() < 2) throw_input_error(log.source, 0, "fewer than 2 samples");
   const double dt = median_sample_interval(log.t_s);
+  const double max_gap = o.max_gap_s > 0.0 ? o.max_gap_s : 5.0 * dt;
   StaticPositions p;
-  std::vector<Eigen::Vector3d> means;
+  if (std::string gaps = describe_time_gaps(find_time_gaps(log.t_s, dt)); !gaps.empty()) {
+    p.warnings.push_back(std::move(gaps));
+  }
+  // Rows of each position, in order of first appearance.
+  std::vector<std::pair<std::string, std::vector<std::size_t>>> groups;
   if (log.position) {
-    // Group samples by label in order of first appearance; "transition" and "" are motion.
-    std::vector<std::string> order;
-    std::map<std::string, std::vector<std::size_t>> rows;
+    // Group samples by label; "transition" and "" are motion.
+    std::map<std::string, std::size_t> at;
     for (std::size_t i = 0; i < log.size(); ++i) {
       const std::string& l = (*log.position)[i];
       if (l.empty() || l == "transition") continue;
-      auto [it, fresh] = rows.try_emplace(l);
-      if (fresh) order.push_back(l);
-      it->second.push_back(i);
-    }
-    for (const auto& l : order) {
-      const auto& idx = rows[l];
-      Eigen::Matrix<double, Eigen::Dynamic, 3> X(static_cast<Eigen::Index>(idx.size()), 3);
-      for (std::size_t i = 0; i < idx.size(); ++i)
-        X.row(static_cast<Eigen::Index>(i)) = log.N.row(static_cast<Eigen::Index>(idx[i]));
-      means.push_back(robust_mean(X, 0, idx.size(), o.reject_sigma));
-      p.labels.push_back(l);
-      p.dwell_s.push_back(static_cast<double>(idx.size()) * dt);
-      p.start_s.push_back(log.t_s[idx.front()] - log.t_s.front());
+      auto [it, fresh] = at.try_emplace(l, groups.size());
+      if (fresh) groups.emplace_back(l, std::vector<std::size_t>());
+      groups[it->second].second.push_back(i);
     }
   } else {
     const auto segs = detect_static_segments(log.N, dt, o);
     for (std::size_t s = 0; s < segs.size(); ++s) {
-      means.push_back(robust_mean(log.N, segs[s].begin, segs[s].end, o.reject_sigma));
-      p.labels.push_back(fmt::format("S{:02d}", s + 1));
-      p.dwell_s.push_back(static_cast<double>(segs[s].end - segs[s].begin) * dt);
-      p.start_s.push_back(log.t_s[segs[s].begin] - log.t_s.front());
+      std::vector<std::size_t> rows(segs[s].end - segs[s].begin);
+      for (std::size_t i = 0; i < rows.size(); ++i) rows[i] = segs[s].begin + i;
+      groups.emplace_back(fmt::format("S{:02d}", s + 1), std::move(rows));
+    }
+  }
+  std::vector<Eigen::Vector3d> means;
+  for (const auto& [label, rows] : groups) {
+    for (const auto& [name, idx] :
+         split_position(log, label, rows, dt, max_gap, o.min_duration_s, p.warnings)) {
+      Eigen::Matrix<double, Eigen::Dynamic, 3> X(static_cast<Eigen::Index>(idx.size()), 3);
+      for (std::size_t i = 0; i < idx.size(); ++i)
+        X.row(static_cast<Eigen::Index>(i)) = log.N.row(static_cast<Eigen::Index>(idx[i]));
+      means.push_back(robust_mean(X, 0, idx.size(), o.reject_sigma));
+      p.labels.push_back(name);
+      p.dwell_s.push_back(static_cast<double>(idx.size()) * dt);
+      p.start_s.push_back(log.t_s[idx.front()] - log.t_s.front());
     }
   }
   p.N.resize(static_cast<Eigen::Index>(means.size()), 3);

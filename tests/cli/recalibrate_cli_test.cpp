@@ -1,5 +1,8 @@
 // `fogcal recalibrate` and `fogcal mcs` end to end.
+#include <cmath>
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -57,6 +60,41 @@ TEST(CliRecalibrate, NoFlagsGivesLeastSquaresWithStdAndBound) {
   // Not overwritten without --force; the result file is a coefficients file.
   EXPECT_NE(run_cli("recalibrate " + pos.string() + " --json " + out.string()).exit_code, 0);
   EXPECT_EQ(run_cli("inspect " + pos.string() + " --coefficients " + out.string()).exit_code, 0);
+}
+
+TEST(CliRecalibrate, AGapInASamplesCsvSplitsThePositionWithAWarning) {
+  // 20 s of rows missing in the middle of P05: two pieces of 50 s, said on stderr and in the
+  // JSON, and the coefficients close to the gap-free ones.
+  const auto d = cli_scratch("recal_gap");
+  const auto csv = d / "samples.csv", gap = d / "gap.csv";
+  ASSERT_EQ(
+      run_cli("simulate static --samples --dwell 120 --rate 20 --seed 5 --out " + csv.string())
+          .exit_code,
+      0);
+  std::ifstream in(csv);
+  std::vector<std::string> lines;
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  const std::size_t mid = 1 + 4 * 2400 + 1200;
+  std::ofstream out(gap);
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    if (i < mid - 200 || i >= mid + 200) out << lines[i] << '\n';
+  }
+  out.close();
+  const auto j0 = d / "r0.json", j1 = d / "r1.json";
+  ASSERT_EQ(run_cli("recalibrate " + csv.string() + " --json " + j0.string()).exit_code, 0);
+  const auto r = run_cli("recalibrate " + gap.string() + " --json " + j1.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("warning: position P05 has 1 gap(s)"), std::string::npos) << r.output;
+  const nlohmann::json a = read_json(j0), b = read_json(j1);
+  EXPECT_EQ(b["positions"], 25);
+  EXPECT_NE(b["warnings"].dump().find("misses 400 row(s) in 1 gap(s)"), std::string::npos)
+      << b["warnings"].dump();
+  EXPECT_TRUE(a["warnings"].empty());
+  for (const auto& [k, sd] : a["std"].items()) {
+    EXPECT_LT(std::abs(b["parameters"][k].get<double>() - a["parameters"][k].get<double>()),
+              1.5 * sd.get<double>())
+        << k;
+  }
 }
 
 TEST(CliRecalibrate, AnyDeclaredUnit) {

@@ -33,6 +33,8 @@ struct StaticSegmentOptions {
   double min_duration_s = 10.0;
   int trim_windows = 1;
   double reject_sigma = 5.0;  ///< robust-mean outlier rejection
+  /// A longer time step between adjacent rows of a position splits it, s; 0: 5 sample intervals.
+  double max_gap_s = 0.0;
 
   void validate() const;  ///< OptionError naming the field
 };
@@ -50,7 +52,9 @@ Eigen::Vector3d robust_mean(const Eigen::Matrix<double, Eigen::Dynamic, 3>& X, s
 std::vector<StaticSegment> detect_static_segments(const Eigen::Matrix<double, Eigen::Dynamic, 3>& N,
                                                   double dt_s, const StaticSegmentOptions& options);
 
-/// Positions from samples: by label when the log has labels, else by detection.
+/// Positions from samples: by label when the log has labels, else by detection. A position with
+/// a gap longer than `max_gap_s` is split into pieces label.1, label.2 ... (pieces shorter than
+/// `min_duration_s` dropped); the splits and the log's missing rows are in `warnings`.
 StaticPositions positions_from_samples(const SampleLog& log, const StaticSegmentOptions& options);
 
 }  // namespace fogcal

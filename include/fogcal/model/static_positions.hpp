@@ -32,6 +32,9 @@ struct StaticPositions {
   std::vector<std::string> labels;                 ///< position labels (CSV `position` column)
   std::optional<std::vector<Attitude>> attitudes;  ///< known attitudes (turntable data)
   std::optional<Geodetic> site;  ///< where the data were taken, when known (latitude at least)
+  /// What turning samples into positions split or dropped (gaps, missing rows), one sentence
+  /// each; the commands report them as warnings.
+  std::vector<std::string> warnings;
 
   int size() const { return static_cast<int>(N.rows()); }
   /// InputError naming `source` when the parallel arrays disagree in size, a dwell is not
