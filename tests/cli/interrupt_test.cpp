@@ -126,7 +126,7 @@ std::vector<std::string> reproduce_args(const fs::path& out, int seed, bool forc
 
 // 20 interrupted reproductions: 16 at random moments of the run (fresh folder, or --force
 // over an old report), 4 while the commit is held half done (FOGCAL_TEST_COMMIT_PAUSE_S).
-TEST(CliInterrupt, AKilledReproductionLeavesAWholeReportOrNoneAndNoTemporaries) {
+TEST(CliInterruptReproduce, AKilledReproductionLeavesAWholeReportOrNoneAndNoTemporaries) {
   FOGCAL_RELEASE_ONLY("21 quick reproductions: tens of minutes under the sanitizers");
   const fs::path dir = cli_scratch("interrupt");
   const fs::path old = dir / "old";
@@ -137,7 +137,7 @@ TEST(CliInterrupt, AKilledReproductionLeavesAWholeReportOrNoneAndNoTemporaries) 
   ASSERT_GT(old_files.size(), 30u);
 
   std::mt19937 rng(21);
-  std::uniform_real_distribution<double> when(0.0, 1.1 * run_s);
+  std::uniform_real_distribution<double> when(0.0, run_s);
   int nothing = 0, old_kept = 0, new_whole = 0, signalled = 0;
   for (int trial = 0; trial < 20; ++trial) {
     const int sig = trial % 2 == 0 ? SIGINT : SIGTERM;
@@ -187,7 +187,7 @@ TEST(CliInterrupt, AKilledReproductionLeavesAWholeReportOrNoneAndNoTemporaries) 
 }
 
 // SIGKILL cannot be caught: it may leave the hidden folder, never a visible partial report.
-TEST(CliInterrupt, SigkillLeavesTheReportFolderHiddenUntilComplete) {
+TEST(CliInterruptReproduce, SigkillLeavesTheReportFolderHiddenUntilComplete) {
   FOGCAL_RELEASE_ONLY("a whole quick reproduction before its files: minutes under the sanitizers");
   const fs::path dir = cli_scratch("sigkill");
   const fs::path out = dir / "report";
