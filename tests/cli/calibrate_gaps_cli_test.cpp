@@ -16,6 +16,7 @@
 
 namespace fogcal::testing {
 namespace {
+namespace gaps {  // unity builds: names apart from the other CLI tests'
 
 namespace fs = std::filesystem;
 
@@ -226,5 +227,6 @@ TEST(CalibrateGaps, SixPositionsCalibrateWhatTheyDetermineAndPlanAgrees) {
   }
 }
 
+}  // namespace gaps
 }  // namespace
 }  // namespace fogcal::testing

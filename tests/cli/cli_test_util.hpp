@@ -33,8 +33,10 @@ inline int run_piped(const std::string& cmd, std::string& out) {
 }
 
 inline CliRun run_cli(const std::string& args) {
+  std::string cmd = FOGCAL_CLI;
+  cmd.append(" ").append(args).append(" 2>&1");
   CliRun r;
-  r.exit_code = run_piped(std::string(FOGCAL_CLI) + " " + args + " 2>&1", r.output);
+  r.exit_code = run_piped(cmd, r.output);
   return r;
 }
 
@@ -49,8 +51,10 @@ inline CliStreams run_cli_streams(const std::string& args) {
   char name[] = "/tmp/fogcal_stderr_XXXXXX";
   const int fd = ::mkstemp(name);
   if (fd >= 0) ::close(fd);
+  std::string cmd = FOGCAL_CLI;
+  cmd.append(" ").append(args).append(" 2>").append(name);
   CliStreams r;
-  r.exit_code = run_piped(std::string(FOGCAL_CLI) + " " + args + " 2>" + name, r.out);
+  r.exit_code = run_piped(cmd, r.out);
   std::ifstream in(name, std::ios::binary);
   r.err.assign(std::istreambuf_iterator<char>(in), {});
   std::filesystem::remove(name);
