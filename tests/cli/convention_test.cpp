@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -190,6 +191,31 @@ TEST_F(CliConvention, CalibrateRefusesALogThatIsNoCalibrationExperiment) {
     EXPECT_EQ(c["gyro"][name].get<double>(), j["preset"]["gyro"][name].get<double>()) << name;
   }
   EXPECT_EQ(run_cli_streams(args + " --partial --force --strict").exit_code, kWarning);
+}
+
+TEST_F(CliConvention, CalibrateRefusesTwentyFourDwellsAtOneAttitude) {
+  // The first dwell of a simulated log cut into 24 labelled dwells: one attitude, no turns.
+  std::ifstream in(dir_ / "rot.csv");
+  std::string header, line, out;
+  std::getline(in, header);
+  out = header + "\n";
+  int row = 0;
+  while (std::getline(in, line) && row < 24 * 50) {
+    if (!line.ends_with(",P01")) continue;
+    const int k = row / 50, j = row % 50;
+    out += line.substr(0, line.rfind(',') + 1) +
+           (j >= 47 ? std::string("transition") : fmt::format("Q{:02d}", k + 1)) + "\n";
+    ++row;
+  }
+  ASSERT_EQ(row, 24 * 50);
+  spit(dir_ / "ident.csv", out);
+  const fs::path c = dir_ / "ident_c.json";
+  const std::string args =
+      "calibrate " + p("ident.csv") + " --lat 45.7 --min-dwell 1 --out " + c.string();
+  expect_refused(args, kInput, "span 1 of 3 directions", c);
+  const testing::CliStreams r = run_cli_streams(args + " --partial");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(c));
 }
 
 TEST_F(CliConvention, CalibrateRefusesARealVehicleLogThatNeverTurned) {
