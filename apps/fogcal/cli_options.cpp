@@ -58,6 +58,15 @@ int& exit_code() {
   return code;
 }
 
+std::string with_warnings(const std::string& text, const std::vector<std::string>& warnings,
+                          const std::vector<std::string>& advisories) {
+  std::string s = text;
+  if (!warnings.empty() || !advisories.empty()) s += "\nWarnings:\n\n";
+  for (const std::string& w : warnings) s += "- warning: " + w + "\n";
+  for (const std::string& w : advisories) s += "- warning (advice): " + w + "\n";
+  return s;
+}
+
 void print_warnings(const std::vector<std::string>& warnings,
                     const std::vector<std::string>& advisories) {
   std::fflush(stdout);

@@ -25,6 +25,11 @@ int& exit_code();
 void print_warnings(const std::vector<std::string>& warnings,
                     const std::vector<std::string>& advisories = {});
 
+/// A result table for a file (--table): `text` and, after it, the warnings and advisories as
+/// `warning: ...` lines (a filed report keeps them; stdout gets `text` alone).
+std::string with_warnings(const std::string& text, const std::vector<std::string>& warnings,
+                          const std::vector<std::string>& advisories = {});
+
 /// Before any work, every output a command will write: plain files and figures (each figure
 /// also writes its .csv and .gp). Each is checked (exists without --force, is an input, folder
 /// missing), two naming one file are refused, a figure needs gnuplot. Empty names are skipped.

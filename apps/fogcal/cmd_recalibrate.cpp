@@ -48,7 +48,8 @@ void run(RecalibrateArgs& a, const CLI::App& sub) {
   fmt::print("{}", text);
   print_warnings(r.warnings, r.advisories);
   if (!a.json.empty()) write_text_file(a.json, r.to_json().dump(2) + "\n", a.force);
-  if (!a.table.empty()) write_text_file(a.table, text, a.force);
+  if (!a.table.empty())
+    write_text_file(a.table, with_warnings(text, r.warnings, r.advisories), a.force);
   if (!a.out.empty()) write_coefficients(a.out, r.estimate, a.force);
   exit_code() = r.exit_code(a.strict);
 }

@@ -337,26 +337,31 @@ ImuCalibrationReport calibrate_imu(const ImuDwellData& data, const ImuCalibratio
   // What the sources determine; the fit.
   r.observability = analyse_sources(problem, o.sources, z0, half, o.solve);
   const ImuParameterFlags required = required_parameters(o.sources, data.has_accel);
-  for (int i = 0; i < kNumImuParameters; ++i) {
-    const auto u = static_cast<std::size_t>(i);
-    if (required[u] && !r.observability.estimated[u])
-      r.undetermined.emplace_back(imu_parameter_name(i));
-  }
   r.partial = o.partial;
-  if (!r.undetermined.empty()) {
+  // Refuses (or, with --partial, warns) when a required parameter is not determined; `at` is
+  // the point of the analysis.
+  std::size_t partial_warning = std::string::npos;
+  auto judge_determination = [&](const ImuParameters& at) {
+    r.undetermined.clear();
+    for (int i = 0; i < kNumImuParameters; ++i) {
+      const auto u = static_cast<std::size_t>(i);
+      if (required[u] && !r.observability.estimated[u])
+        r.undetermined.emplace_back(imu_parameter_name(i));
+    }
+    if (r.undetermined.empty()) return;
     const int n_required = static_cast<int>(std::count(required.begin(), required.end(), true));
     const std::string what = fmt::format(
         "the sources {} cannot determine {} of the {} parameters they must on these data ({}; "
         "rank {} of 24): {} has {}",
         o.sources.name(), r.undetermined.size(), n_required, names_of(r.undetermined),
         r.observability.rank, data.source.empty() ? std::string("the log") : std::string("it"),
-        describe_geometry(problem, z0));
+        describe_geometry(problem, at));
     if (!o.partial) {
       // The sources' fault or the log's: would the richest sources these data allow do?
       SourceSet richest = SourceSet::only_norm();
       if (data.has_accel) richest = SourceSet::norm_vertical();
       if (data.has_accel && !data.transitions.empty()) richest = SourceSet::all();
-      const SourceSetAnalysis best = analyse_sources(problem, richest, z0, half, o.solve);
+      const SourceSetAnalysis best = analyse_sources(problem, richest, at, half, o.solve);
       bool richer_helps = !(richest == o.sources);
       for (int i = 0; i < kNumImuParameters && richer_helps; ++i) {
         const auto u = static_cast<std::size_t>(i);
@@ -376,14 +381,36 @@ ImuCalibrationReport calibrate_imu(const ImuDwellData& data, const ImuCalibratio
                             "; --partial estimates only what these data determine and holds the "
                             "rest at the preset");
     }
-    r.warnings.push_back("--partial: " + what + "; these are held at the preset (" +
-                         (r.preset_given ? "the --preset file" : "ideal triads") + ")");
+    std::string w = "--partial: " + what + "; these are held at the preset (" +
+                    (r.preset_given ? "the --preset file" : "ideal triads") + ")";
+    if (partial_warning == std::string::npos) {
+      partial_warning = r.warnings.size();
+      r.warnings.push_back(std::move(w));
+    } else {
+      r.warnings[partial_warning] = std::move(w);
+    }
+  };
+  judge_determination(z0);
+  report(0.1);
+  auto solve = [&] {
+    r.solution = solve_imu(problem, o.sources, z0, r.observability.estimated, o.solve, [&](int it) {
+      report(0.1 + 0.6 * std::min(1.0, (it + 1.0) / o.solve.lm.max_iterations));
+    });
+  };
+  solve();
+  // What the data determine, judged again at the solution: the Jacobian moves with the estimate,
+  // and a log that looks informative at the preset may not be at its own solution (a junk fit
+  // far from the preset). What the solution's analysis does not determine is held, the fit
+  // redone, and the verdict taken again, so that estimate, rank and ladder agree.
+  for (int pass = 0; pass < 3; ++pass) {
+    SourceSetAnalysis at = analyse_sources(problem, o.sources, r.solution.z, half, o.solve,
+                                           &r.observability.estimated);
+    if (at.estimated == r.observability.estimated) break;
+    r.observability = std::move(at);
+    judge_determination(r.solution.z);
+    solve();
   }
   explain_held(r.observability, data.has_accel, r.notes);
-  report(0.1);
-  r.solution = solve_imu(problem, o.sources, z0, r.observability.estimated, o.solve, [&](int it) {
-    report(0.1 + 0.6 * std::min(1.0, (it + 1.0) / o.solve.lm.max_iterations));
-  });
   r.std = r.solution.std;
   if (r.observability.estimated[3] && r.observability.estimated[4] &&
       r.observability.estimated[5]) {
@@ -401,8 +428,11 @@ ImuCalibrationReport calibrate_imu(const ImuDwellData& data, const ImuCalibratio
     if (data.has_accel && !data.transitions.empty()) sets.push_back(SourceSet::all());
     // One parameter set for every rung: what the richest source set determines on these data.
     try {
+      // (The fit's own selection when it used the richest set: the ladder then agrees with it.)
       r.ladder_parameters =
-          analyse_sources(problem, sets.back(), r.solution.z, half, o.solve).estimated;
+          analyse_sources(problem, sets.back(), r.solution.z, half, o.solve,
+                          sets.back() == o.sources ? &r.observability.estimated : nullptr)
+              .estimated;
       for (const SourceSet& s : sets) {
         r.ladder.push_back(
             ladder_rung(problem, s, r.solution.z, half, r.ladder_parameters, o.solve));

@@ -271,14 +271,16 @@ Eigen::VectorXd z_variances(const Eigen::MatrixXd& jw, const ImuParameterFlags& 
 }  // namespace
 
 SourceSetAnalysis analyse_sources(const ImuProblem& p, const SourceSet& s, const ImuParameters& z,
-                                  const ImuParameters& h, const ImuSolveOptions& o) {
+                                  const ImuParameters& h, const ImuSolveOptions& o,
+                                  const ImuParameterFlags* among) {
   SourceSetAnalysis a;
   const Eigen::MatrixXd jw = start_analysis(p, s, z, o, a);
   const Eigen::MatrixXd js = jw * h.asDiagonal();
   ImuParameterFlags allowed{};
   for (int c = 0; c < kNumImuParameters; ++c) {
     allowed[static_cast<std::size_t>(c)] =
-        (c < kAccelOffset || p.data().has_accel) && (!is_quadratic(c) || o.estimate_quadratic);
+        (c < kAccelOffset || p.data().has_accel) && (!is_quadratic(c) || o.estimate_quadratic) &&
+        (among == nullptr || (*among)[static_cast<std::size_t>(c)]);
   }
   const double thr = o.determination_threshold;
   select_determined(js, allowed, thr, a);

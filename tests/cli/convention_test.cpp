@@ -153,7 +153,8 @@ TEST_F(CliConvention, WarningsGoToStderrNotIntoTheResult) {
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out.find("warning"), std::string::npos) << r.out;
   EXPECT_NE(r.err.find("warning (advice): reduced chi2"), std::string::npos) << r.err;
-  EXPECT_EQ(testing::slurp(table).find("warning"), std::string::npos);
+  // The filed table keeps them, after the result.
+  EXPECT_NE(testing::slurp(table).find("- warning (advice): reduced chi2"), std::string::npos);
   EXPECT_EQ(read_json(json)["advisories"].size(), 1u);
   EXPECT_TRUE(read_json(json)["warnings"].empty());
   // The swarm held by its box: a warning (stderr, JSON, exit 3 under --strict), not in the table.

@@ -86,10 +86,12 @@ struct SourceSetAnalysis {
   std::vector<std::string> held() const;
 };
 
-/// The selection and the bound of `s` at z (weights evaluated at z).
+/// The selection and the bound of `s` at z (weights evaluated at z); with `among`, the
+/// selection only considers the parameters flagged there (the others are held).
 SourceSetAnalysis analyse_sources(const ImuProblem& problem, const SourceSet& s,
                                   const ImuParameters& z, const ImuParameters& half_widths,
-                                  const ImuSolveOptions& options);
+                                  const ImuSolveOptions& options,
+                                  const ImuParameterFlags* among = nullptr);
 
 struct ImuSolution {
   ImuParameters z;
