@@ -2,8 +2,9 @@
 // --samples --rotations`) rewritten the way vendors and lab scripts write logs gives the same
 // calibration as the canonical samples CSV: reordered columns with vendor names and extra
 // columns; semicolons, no header and a preamble with --columns and --skip-rows; times in ms
-// with --time-unit ms; gyro rates in deg/s with --gyro-unit. recalibrate, inspect and allan
-// read the layouts too; the usual mistakes are refused saying what to give.
+// with --time-unit ms; gyro rates in deg/s with --gyro-unit; increments with --increments.
+// recalibrate, inspect, allan and navigate read the layouts too; the usual mistakes are refused
+// saying what to give.
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -163,6 +164,22 @@ TEST(CsvLayoutsCli, TimesInMilliseconds) {
   const CliRun bad = run_cli("calibrate " + ms.string() + " " + kLat);
   EXPECT_EQ(bad.exit_code, 4) << bad.output;
   EXPECT_NE(bad.output.find("--time-unit ms"), std::string::npos) << bad.output;
+}
+
+TEST(CsvLayoutsCli, IncrementsOverTheSampleInterval) {
+  const Experiment& e = Experiment::get();
+  // Every sensor column integrated over the 20-ms interval: gyro counts, velocity in m/s.
+  const fs::path inc =
+      e.write("increments.csv", "t,dthx,dthy,dthz,dvx,dvy,dvz,position\n", [](const Row& r) {
+        auto inc = [&r](std::size_t i) { return g17(std::stod(r[i]) * 0.02); };
+        return fmt::format("{},{},{},{},{},{},{},{}", r[0], inc(1), inc(2), inc(3), inc(4), inc(5),
+                           inc(6), r[7]);
+      });
+  const nlohmann::json canonical = run_json("calibrate", e.canonical, kLat);
+  // The reader divides by the nominal interval (the mean regular step of the rounded stamps),
+  // not exactly 0.02 s: the last bits differ, well inside 1e-9.
+  expect_same_calibration(canonical, run_json("calibrate", inc, kLat + " --increments"),
+                          "increments");
 }
 
 TEST(CsvLayoutsCli, GyroRatesInDegreesPerSecond) {
