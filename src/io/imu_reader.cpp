@@ -102,7 +102,7 @@ std::unique_ptr<ImuReader> open_imu_reader(const std::filesystem::path& path, Im
 std::unique_ptr<ImuReader> open_imu_reader(const std::filesystem::path& path, ImuFormat format,
                                            const DelimitedCsvOptions& csv) {
   if (format == ImuFormat::automatic) {
-    format = csv.layout_given() ? ImuFormat::csv : detect_imu_format(path);
+    format = csv.layout_given() ? resolve_format(path, format, true) : detect_imu_format(path);
   }
   switch (format) {
     case ImuFormat::imu_csv:

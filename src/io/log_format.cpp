@@ -1,7 +1,10 @@
 #include "fogcal/io/log_format.hpp"
 
 #include <array>
+#include <optional>
 #include <vector>
+
+#include <fmt/format.h>
 
 #include "fogcal/core/error.hpp"
 #include "fogcal/core/input_file.hpp"
@@ -77,11 +80,20 @@ const LogFormatInfo& log_format_info(LogFormat format) {
   throw_option_error("format", "'auto' is not a format");
 }
 
-LogFormat detect_format(const std::filesystem::path& path) {
+namespace {
+
+std::optional<LogFormat> by_extension(const std::filesystem::path& path) {
   const std::string ext = path.extension().string();
   for (const LogFormatInfo& f : kLogFormatTable) {
     if (has_extension(f.extensions, ext)) return f.format;
   }
+  return std::nullopt;
+}
+
+}  // namespace
+
+LogFormat detect_format(const std::filesystem::path& path) {
+  if (const auto f = by_extension(path)) return *f;
   io::detail::LineScanner scan(path, 1u << 16);
   std::string_view line;
   for (int k = 0; k < 1000 && scan.next(line); ++k) {  // the scanner drops a BOM
@@ -107,7 +119,19 @@ LogFormat detect_format(const std::filesystem::path& path) {
 LogFormat resolve_format(const std::filesystem::path& path, LogFormat requested,
                          bool csv_layout_given) {
   if (requested != LogFormat::automatic) return requested;
-  return csv_layout_given ? LogFormat::csv : detect_format(path);
+  if (!csv_layout_given) return detect_format(path);
+  // A layout flag names a delimited file, unless the file states its own layout.
+  std::optional<LogFormat> own = by_extension(path);
+  if (!own && read_first_line(path).rfind("# fogcal-imu", 0) == 0) own = LogFormat::imu_csv;
+  if (own) {
+    throw_option_error("format",
+                       fmt::format("'{}' is a {} file ({}), which states its own layout: the "
+                                   "delimited-CSV flags (--columns, --delimiter, --skip-rows, "
+                                   "--time-unit, --rate) do not apply (--format csv reads it as "
+                                   "delimited text all the same)",
+                                   path.string(), to_string(*own), log_format_info(*own).summary));
+  }
+  return LogFormat::csv;
 }
 
 }  // namespace fogcal

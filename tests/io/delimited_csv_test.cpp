@@ -277,6 +277,17 @@ TEST(LogFormat, DetectsEveryFormat) {
   EXPECT_EQ(detect_format(write_scratch("f8.imu", "")), LogFormat::psins);
   EXPECT_EQ(detect_format(write_scratch("f9.bin32", "")), LogFormat::psins_bin32);
   EXPECT_THROW(detect_format(write_scratch("f10.csv", "a,b\n1,2\n")), InputError);
+  // A delimited layout flag makes any file csv (header-less ones cannot be recognised) but one
+  // that states its own layout.
+  const auto headerless = write_scratch("f11.csv", "0.01,1,2,3,4,5,6\n");
+  EXPECT_EQ(detect_format(headerless), LogFormat::increments);
+  EXPECT_EQ(resolve_format(headerless, LogFormat::automatic, true), LogFormat::csv);
+  EXPECT_EQ(resolve_format(headerless, LogFormat::psins, true), LogFormat::psins);
+  EXPECT_THROW(resolve_format(write_scratch("f12.imu", "% x\n"), LogFormat::automatic, true),
+               OptionError);
+  EXPECT_THROW(resolve_format(write_scratch("f13.csv", "# fogcal-imu version=1\n"),
+                              LogFormat::automatic, true),
+               OptionError);
   // Every row of the table has a name and a summary, in kLogFormatNames order.
   ASSERT_EQ(log_formats().size() + 1, kLogFormatNames.size());
   for (std::size_t i = 0; i < log_formats().size(); ++i) {

@@ -75,7 +75,8 @@ const LogFormatInfo& log_format_info(LogFormat format);
 LogFormat detect_format(const std::filesystem::path& path);
 /// The format a loader reads: `requested` unless `automatic`; then `csv` when a delimited
 /// layout was given (`csv_layout_given`: a column map, delimiter, ... — header-less files
-/// cannot be recognised), else detect_format.
+/// cannot be recognised; OptionError when the extension or the `# fogcal-imu` line says the
+/// file is a format that states its own layout), else detect_format.
 LogFormat resolve_format(const std::filesystem::path& path, LogFormat requested,
                          bool csv_layout_given);
 
