@@ -22,7 +22,7 @@ namespace {
 
 struct CalibrateArgs {
   std::string file, preset, json, out, table;
-  double lat_deg = std::nan(""), height_m = 0.0;
+  double lat_deg = std::nan(""), height_m = 0.0, gravity_mps2 = std::nan("");
   std::vector<std::string> sources{"norm", "vertical", "rotation"};
   bool strict = false, force = false, hold_quadratic = false;
   ProgressFlags progress;
@@ -36,7 +36,15 @@ void run(CalibrateArgs& a, const CLI::App& sub) {
   declare_outputs({a.json, a.out, a.table}, {}, a.force);
   a.o.sources = calib::SourceSet::parse(a.sources, "--sources");
   a.o.input = a.input.imu_samples();
-  if (!std::isnan(a.lat_deg)) a.o.site = Geodetic::from_degrees(a.lat_deg, 0.0, a.height_m);
+  if (!std::isnan(a.lat_deg)) {
+    require_in_range("--lat", a.lat_deg, -90.0, 90.0);
+    require_in_range("--height", a.height_m, -1e4, 1e5);
+    a.o.site = Geodetic::from_degrees(a.lat_deg, 0.0, a.height_m);
+  }
+  if (!std::isnan(a.gravity_mps2)) {
+    require_in_range("--gravity", a.gravity_mps2, 9.7, 9.9);
+    a.o.gravity_mps2 = a.gravity_mps2;
+  }
   if (!a.preset.empty()) a.o.preset = read_imu_coefficients(a.preset);
   a.o.solve.lm.noise = a.noise.options(sub);
   a.o.solve.accel_noise = a.accel_noise.options(sub, a.noise.file);
@@ -47,6 +55,7 @@ void run(CalibrateArgs& a, const CLI::App& sub) {
   progress.finish();
   const std::string text = r.brief_report();
   fmt::print("{}", text);
+  print_warnings(r.warnings, r.advisories);
   if (!a.json.empty()) write_text_file(a.json, r.to_json().dump(2) + "\n", a.force);
   if (!a.table.empty()) write_text_file(a.table, text, a.force);
   if (!a.out.empty()) write_imu_coefficients(a.out, r.estimate, a.force);
@@ -68,6 +77,15 @@ void register_calibrate(CLI::App& app) {
   a->input.add(*sub);
   sub->add_option("--lat", a->lat_deg, "Latitude, deg (default: the log header's)");
   sub->add_option("--height", a->height_m, "Height above the ellipsoid, m")->capture_default_str();
+  sub->add_option("--gravity", a->gravity_mps2,
+                  "Measured local gravity, m/s^2 (default: normal gravity, WGS84 Somigliana, at "
+                  "--lat/--height)");
+  sub->add_option("--horizon-h", a->o.horizon_h,
+                  "Hours after the experiment at which the gyro bias' wander is predicted")
+      ->capture_default_str();
+  sub->add_flag("--partial", a->o.partial,
+                "When the log cannot determine every coefficient the sources must: estimate what "
+                "it determines and hold the rest at the preset (a warning), instead of refusing");
   sub->add_option("--sources", a->sources, "Gyro information used: norm,vertical,rotation")
       ->delimiter(',')
       ->check(CLI::IsMember(enum_names(calib::kSourceNames)))
@@ -76,7 +94,12 @@ void register_calibrate(CLI::App& app) {
                   "Preset IMU coefficients JSON {gyro, accel} (start and held values; default: "
                   "ideal triads)")
       ->check(CLI::ExistingFile);
-  sub->add_option("--min-dwell", a->o.dwells.min_dwell_s, "Shortest dwell averaged, s")
+  sub->add_option("--min-dwell", a->o.dwells.min_dwell_s,
+                  "Shortest dwell averaged, s (shorter ones are dropped, with a warning)")
+      ->capture_default_str();
+  sub->add_option("--max-gap", a->o.dwells.max_gap_s,
+                  "Longest time step inside a dwell, s; a longer one splits the dwell (default "
+                  "0: 5 sample intervals)")
       ->capture_default_str();
   add_enum(*sub, "--weights", a->o.solve.lm.weighting, calib::kWeightingNames,
            "Full covariance (generalised least squares), variances only, or none");

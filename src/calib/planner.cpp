@@ -149,7 +149,16 @@ PlanPoint evaluate(const AttitudeSet& set, double dwell, const PlanOptions& o,
   p.dwell_s = dwell;
   const auto m = static_cast<double>(set.attitudes.size());
   p.experiment_s = m * dwell + (m - 1.0) * o.transition_s;
-  p.bound = cramer_rao_bound(clean, o.preset, noise);
+  try {
+    p.bound = cramer_rao_bound(clean, o.preset, noise);
+  } catch (const InputError& e) {
+    // Named as the user gave it (--positions), not as "attitude set".
+    std::string_view why = e.what();
+    constexpr std::string_view kGeneric = "attitude set: ";
+    if (why.substr(0, kGeneric.size()) == kGeneric) why.remove_prefix(kGeneric.size());
+    throw InputError(
+        fmt::format("attitude set '{}' ({} attitudes): {}", set.name, set.attitudes.size(), why));
+  }
   for (int i = 0; i < 3; ++i) {
     p.scale_factor_ppm = std::max(
         p.scale_factor_ppm,
@@ -176,11 +185,21 @@ std::vector<double> default_dwell_grid() {
 }
 
 void PlanOptions::validate() const {
+  // The norm alone fits the 9 combinations of an ellipsoid: 9 attitudes at least. With the
+  // vertical or the rotations, any schedule of a few dwells: the rank analysis says what it
+  // determines (the rest is held, as calibrate holds it).
+  const bool norm_only = sources == SourceSet::only_norm();
+  const std::size_t floor =
+      norm_only ? 9 : static_cast<std::size_t>(DwellExtractionOptions{}.min_dwells);
   for (const auto& s : sets) {
-    if (s.attitudes.size() < 9) {
-      throw_option_error("positions", fmt::format("attitude set '{}' has {} attitudes; at least "
-                                                  "9 are needed",
-                                                  s.name, s.attitudes.size()));
+    if (s.attitudes.size() < floor) {
+      throw_option_error(
+          "positions",
+          fmt::format("attitude set '{}' has {} attitudes; at least {} are needed{}", s.name,
+                      s.attitudes.size(), floor,
+                      norm_only ? " for the norm alone (the 9 combinations it determines); with "
+                                  "--sources norm,vertical,rotation fewer can do"
+                                : ""));
     }
   }
   preset.validate("preset");

@@ -8,8 +8,10 @@
 ///
 /// In order it
 ///  1. reads the log (io/imu_samples.hpp) and cuts it into dwells and transitions
-///     (io/imu_dwells.hpp) — InputError for an unreadable log, fewer than 9 dwells, dwells too
-///     short to average, transitions with gaps or a sample-rate change;
+///     (io/imu_dwells.hpp) — InputError for an unreadable log or fewer than 3 usable dwells;
+///     dwells shorter than --min-dwell are dropped, dwells with a gap split, turns with a gap
+///     dropped (warnings; the dropped turns only when the rotation source is used), missing
+///     rows reported;
 ///  2. checks the sources against the data: `vertical` and `rotation` need accelerometers (a log
 ///     without them calibrates the gyro by the norm only, `--sources norm`, and is refused
 ///     otherwise, saying so), `rotation` needs the transitions' samples; checks the units (the
@@ -34,6 +36,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "fogcal/calib/gyro_bias_figures.hpp"
 #include "fogcal/calib/imu_least_squares.hpp"
 #include "fogcal/calib/recalibration.hpp"
 #include "fogcal/io/imu_dwells.hpp"
@@ -54,7 +57,15 @@ struct ImuCalibrationOptions {
   ImuSamplesOptions input;        ///< the reading of a file
   double units_tolerance = 0.1;   ///< mean norms within 1 +- this of K w_ie and K_a gamma
   bool ladder = true;             ///< compute the information ladder
-  void validate() const;          ///< OptionError naming the field
+  /// Measured local gravity, m/s^2; default: normal gravity (WGS84, Somigliana) at the site.
+  std::optional<double> gravity_mps2;
+  /// When the data cannot determine every parameter the sources must (required_parameters):
+  /// false refuses (InputError naming what is missing), true estimates what they determine,
+  /// holds the rest at the preset and warns.
+  bool partial = false;
+  /// Hours after the experiment at which the gyro bias' wander is predicted (GyroBiasFigures).
+  double horizon_h = 24.0;
+  void validate() const;  ///< OptionError naming the field
 };
 
 struct DwellDiagnostics {
@@ -84,6 +95,7 @@ struct ImuCalibrationReport {
   SourceSet sources;
   Geodetic site;
   double gravity_mps2 = 0.0;
+  std::string gravity_source;  ///< "normal gravity (WGS84) at the site" or "measured (--gravity)"
   int dwells_count = 0;
   int transitions_count = 0;
   ImuCoefficients preset;
@@ -98,10 +110,18 @@ struct ImuCalibrationReport {
   /// Footnote of the ladder: the parameter set and what each rung leaves undetermined.
   std::string ladder_footnote() const;
   ImuSolution solution;
+  /// The gyro biases against a constant, against the experiment's average, and their wander
+  /// after it (calib/gyro_bias_figures.hpp); empty when the biases are not estimated.
+  std::optional<GyroBiasFigures> gyro_bias;
   std::vector<DwellDiagnostics> dwells;
   std::vector<TransitionDiagnostics> transitions;
   Termination termination = Termination::converged;
-  std::vector<std::string> warnings;
+  /// Required parameters (required_parameters) the data did not determine, held at the preset
+  /// under `partial` (without it the calibration is refused).
+  std::vector<std::string> undetermined;
+  bool partial = false;
+  std::vector<std::string> warnings;    ///< faults: stderr and JSON; --strict: exit 3
+  std::vector<std::string> advisories;  ///< advice, not faults: stderr and JSON, not --strict
   std::vector<std::string> notes;
   double wall_s = 0.0;
 
@@ -109,8 +129,9 @@ struct ImuCalibrationReport {
   /// transitions, wall_s, and the run's details (input, site, preset, lm, termination,
   /// warnings, notes, units).
   nlohmann::ordered_json to_json() const;
-  /// Markdown: the coefficients with std and bound, the information ladder, the termination,
-  /// notes and warnings.
+  /// Markdown: the coefficients with std and bound, the information ladder, the termination
+  /// and the notes. Warnings are not part of it: the CLI prints them on stderr (and the JSON
+  /// holds them).
   std::string brief_report() const;
   /// The information ladder alone (markdown table; also part of brief_report).
   std::string ladder_table() const;
@@ -127,6 +148,14 @@ ImuCalibrationReport calibrate_imu(const ImuDwellData& data, const ImuCalibratio
 ImuCalibrationReport calibrate_imu_file(const std::filesystem::path& path,
                                         const ImuCalibrationOptions& options,
                                         const CalibrationProgress& progress = {});
+
+/// The parameters of z a calibration with sources `s` must determine (whatever the schedule,
+/// a good multi-position log does): the gyro's K, w0 and Egij+Egji always; with the vertical or
+/// rotation source also the antisymmetric Egij-Egji; with accelerometers their K and a_0, and
+/// with the vertical or rotation source their misalignments. Never the quadratic K2 (held when
+/// the data do not separate them from the biases) nor what `s` cannot see by construction (the
+/// triad's rotation under the norm alone).
+ImuParameterFlags required_parameters(const SourceSet& s, bool has_accel);
 
 /// The ideal triads of the data's units (see ImuCalibrationOptions::preset).
 ImuCoefficients default_imu_preset(const ImuDwellData& data);

@@ -40,6 +40,7 @@
 #pragma once
 
 #include <array>
+#include <limits>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -106,7 +107,9 @@ class ImuProblem {
  public:
   /// `reference` fixes the bases B_k of the rotation residuals. Keeps a copy of the data.
   /// InputError (naming the data's source) when the data are inconsistent.
-  ImuProblem(const ImuDwellData& data, const Geodetic& site, const ImuParameters& reference);
+  /// `gravity_mps2`: the local gravity magnitude; NaN: normal gravity at `site`.
+  ImuProblem(const ImuDwellData& data, const Geodetic& site, const ImuParameters& reference,
+             double gravity_mps2 = std::numeric_limits<double>::quiet_NaN());
 
   const ImuDwellData& data() const { return data_; }
   double gravity_mps2() const { return gravity_; }
@@ -125,10 +128,12 @@ class ImuProblem {
   Eigen::Matrix3d measured_turn(int k, const ImuParameters& z) const;
 
   /// Cov(r) at z under the noise models (see the file comment); rows x rows, in the residuals'
-  /// units.
+  /// units. With `gyro_about_average` the gyro's dwell-mean noise is taken relative to its own
+  /// average over the dwells (weighted by their lengths): m_k - sum_j w_j m_j, the part of the
+  /// noise a bias estimate cannot absorb (calib/gyro_bias_figures.hpp).
   Eigen::MatrixXd residual_covariance(const SourceSet& s, const ImuParameters& z,
-                                      const GyroNoiseOptions& gyro,
-                                      const AccelNoiseOptions& accel) const;
+                                      const GyroNoiseOptions& gyro, const AccelNoiseOptions& accel,
+                                      bool gyro_about_average = false) const;
 
  private:
   ImuDwellData data_;
