@@ -34,7 +34,11 @@ inline int run_piped(const std::string& cmd, std::string& out) {
 
 inline CliRun run_cli(const std::string& args) {
   CliRun r;
-  r.exit_code = run_piped(std::string(FOGCAL_CLI) + " " + args + " 2>&1", r.output);
+  // Appended, not `a + b + c`: GCC 12 at -O3 sees a false out-of-bounds copy in the chain of
+  // temporaries once this is inlined into a unity batch (-Werror=array-bounds).
+  std::string command = FOGCAL_CLI;
+  command.append(" ").append(args).append(" 2>&1");
+  r.exit_code = run_piped(command, r.output);
   return r;
 }
 

@@ -21,7 +21,8 @@
 
 #include "cli_test_util.hpp"
 
-namespace fogcal::testing {
+// A namespace of its own: the CLI tests are compiled in unity batches.
+namespace fogcal::testing::csv_layouts {
 namespace {
 
 namespace fs = std::filesystem;
@@ -265,4 +266,4 @@ TEST(CsvLayoutsCli, BadValuesNameTheLineAndColumn) {
 }
 
 }  // namespace
-}  // namespace fogcal::testing
+}  // namespace fogcal::testing::csv_layouts

@@ -19,7 +19,8 @@
 #include "fogcal/io/log_format.hpp"
 #include "io_test_util.hpp"
 
-namespace fogcal {
+// A namespace of its own: the tests are compiled in unity batches.
+namespace fogcal::delimited_csv_test {
 namespace {
 
 using testing::write_scratch;
@@ -337,4 +338,4 @@ TEST(LogFormat, ImuSamplesOfACsvEqualThoseOfTheSamplesCsv) {
 }
 
 }  // namespace
-}  // namespace fogcal
+}  // namespace fogcal::delimited_csv_test
