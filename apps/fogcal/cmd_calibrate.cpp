@@ -36,12 +36,16 @@ void run(CalibrateArgs& a, const CLI::App& sub) {
   declare_outputs({a.json, a.out, a.table}, {}, a.force);
   a.o.sources = calib::SourceSet::parse(a.sources, "--sources");
   a.o.input = a.input.imu_samples();
-  if (!std::isnan(a.lat_deg)) {
-    require_in_range("--lat", a.lat_deg, -90.0, 90.0);
+  // Given flags are judged as given (NaN included); the height applies to the log's site too.
+  if (sub.count("--height") > 0) {
     require_in_range("--height", a.height_m, -1e4, 1e5);
+    a.o.height_m = a.height_m;
+  }
+  if (sub.count("--lat") > 0) {
+    require_in_range("--lat", a.lat_deg, -90.0, 90.0);
     a.o.site = Geodetic::from_degrees(a.lat_deg, 0.0, a.height_m);
   }
-  if (!std::isnan(a.gravity_mps2)) {
+  if (sub.count("--gravity") > 0) {
     require_in_range("--gravity", a.gravity_mps2, 9.7, 9.9);
     a.o.gravity_mps2 = a.gravity_mps2;
   }

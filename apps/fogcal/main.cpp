@@ -78,6 +78,9 @@ const CLI::App* active_command(const CLI::App& app) {
 constexpr std::pair<std::string_view, std::string_view> kFieldFlags[] = {
     {"site.h_m", "--height"},
     {"site.lat_deg", "--lat"},
+    {"site", "--lat"},
+    {"attitudes", "--positions"},
+    {"coefficients", "--coefficients"},
     {"initial_position.lat_deg", "--position"},
     {"initial_position.lon_deg", "--position"},
     {"initial_position.h_m", "--position"},
@@ -98,6 +101,7 @@ std::string flag_of_field(const CLI::App& cmd, std::string_view field) {
   for (const auto& [f, flag] : kFieldFlags) {
     if (f == field) candidates.emplace_back(flag);
   }
+  const std::size_t listed = candidates.size();
   std::string last(
       field.substr(field.rfind('.') == std::string_view::npos ? 0 : field.rfind('.') + 1));
   auto dashed = [](std::string s) {
@@ -112,9 +116,11 @@ std::string flag_of_field(const CLI::App& cmd, std::string_view field) {
       candidates.push_back(dashed(last.substr(0, last.size() - unit.size())));
     }
   }
-  for (const std::string& flag : candidates) {
-    const CLI::Option* opt = cmd.get_option_no_throw(flag);
-    if (opt != nullptr && opt->count() > 0) return flag;
+  // A listed field names its flag whenever the command has it (a required value not given);
+  // a guessed one only when the user typed the flag (else the value came from a file).
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    const CLI::Option* opt = cmd.get_option_no_throw(candidates[i]);
+    if (opt != nullptr && (opt->count() > 0 || i < listed)) return candidates[i];
   }
   return {};
 }

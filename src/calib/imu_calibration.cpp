@@ -222,6 +222,7 @@ void ImuCalibrationOptions::validate() const {
   if (sources.empty()) throw_option_error("sources", "no source: norm | vertical | rotation");
   if (site) require_in_range("site.lat_deg", site->lat_deg(), -90.0, 90.0);
   if (site) require_in_range("site.h_m", site->h_m, -1e4, 1e5);
+  if (height_m) require_in_range("height_m", *height_m, -1e4, 1e5);
   if (preset) {
     preset->gyro.validate("preset");
     if (preset->accel) preset->accel->validate("preset");
@@ -314,6 +315,7 @@ ImuCalibrationReport calibrate_imu(const ImuDwellData& data, const ImuCalibratio
     throw_option_error("site", "the latitude of the site is needed (--lat): the log states none");
   }
   r.site = o.site.value_or(*data.site);
+  if (o.height_m) r.site.h_m = *o.height_m;
   r.gravity_mps2 = o.gravity_mps2.value_or(normal_gravity(r.site));
   r.gravity_source =
       o.gravity_mps2 ? "measured (--gravity)" : "normal gravity (WGS84, Somigliana) at the site";

@@ -57,6 +57,8 @@ struct ImuCalibrationOptions {
   ImuSamplesOptions input;        ///< the reading of a file
   double units_tolerance = 0.1;   ///< mean norms within 1 +- this of K w_ie and K_a gamma
   bool ladder = true;             ///< compute the information ladder
+  /// Height above the ellipsoid, m, also over the log header's site; default: the site's.
+  std::optional<double> height_m;
   /// Measured local gravity, m/s^2; default: normal gravity (WGS84, Somigliana) at the site.
   std::optional<double> gravity_mps2;
   /// When the data cannot determine every parameter the sources must (required_parameters):
