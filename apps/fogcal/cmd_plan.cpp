@@ -88,6 +88,10 @@ void register_plan(CLI::App& app) {
   a->accel_noise.add(*sub, "with --sources vertical/rotation");
   sub->add_option("--transition", a->o.transition_s, "Time between dwells, s")
       ->capture_default_str();
+  sub->add_option("--horizon-h", a->o.horizon_h,
+                  "Hours after the experiment over which the predicted gyro-bias wander is "
+                  "reported")
+      ->capture_default_str();
   sub->add_option("--lat", a->lat_deg, "Latitude of the site, deg")->capture_default_str();
   sub->add_option("--preset", a->preset,
                   "Coefficients JSON the bound is evaluated at (default: the paper's preset)")

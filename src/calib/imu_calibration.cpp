@@ -528,25 +528,7 @@ nlohmann::ordered_json ImuCalibrationReport::to_json() const {
   j["accel"] =
       estimate.accel ? nlohmann::ordered_json(*estimate.accel) : nlohmann::ordered_json(nullptr);
   j["std"] = spread_json(std, has_accel);
-  if (gyro_bias) {
-    const GyroBiasFigures& b = *gyro_bias;
-    auto triple = [](const std::array<double, 3>& v) {
-      return nlohmann::ordered_json{{"wxo", num(v[0])}, {"wyo", num(v[1])}, {"wzo", num(v[2])}};
-    };
-    j["gyro_bias"] = {
-        {"vs_experiment_average_dph", triple(b.vs_experiment_dph)},
-        {"wander_dph", triple(b.wander_dph)},
-        {"vs_constant_dph", triple(b.vs_constant_dph)},
-        {"horizon_h", b.horizon_h},
-        {"experiment_h", b.experiment_h},
-        {"flicker_band_s", {b.band.tau_min_s, b.band.tau_max_s}},
-        {"note",
-         "1 sigma, deg/h. vs_experiment_average: the estimate's error relative to the bias "
-         "averaged over the dwells (what the calibration achieved); wander: the bias averaged "
-         "over the horizon_h hours after the last dwell against that average (the noise "
-         "model); vs_constant: the table's std, the error against one constant bias for ever, "
-         "which under flicker depends on the band's longest correlation time"}};
-  }
+  if (gyro_bias) j["gyro_bias"] = gyro_bias_json(*gyro_bias);
   auto analysis_json = [&](const SourceSetAnalysis& a) {
     nlohmann::ordered_json o;
     o["rank"] = a.rank;

@@ -6,6 +6,8 @@
 #include <fmt/format.h>
 
 #include "fogcal/calib/imu_least_squares.hpp"
+#include "fogcal/calib/observability.hpp"
+#include "fogcal/calib/residual_noise.hpp"
 #include "fogcal/core/error.hpp"
 #include "fogcal/geo/units.hpp"
 #include "fogcal/sim/attitudes.hpp"
@@ -61,9 +63,19 @@ std::vector<Term> single_terms(const GyroNoiseOptions& n) {
   return out;
 }
 
+// The worst axis of a triple; NaN (not determined) wins.
+double worst_axis(const std::array<double, 3>& v) {
+  double w = 0.0;
+  for (double x : v) w = std::isnan(x) || x > w ? x : w;
+  return w;
+}
+
+// The bias figures of the point: worst axes, then the target.
 void judge(PlanPoint& p, const PlanTarget& t) {
+  p.bias_vs_experiment_dph = worst_axis(p.gyro_bias.vs_experiment_dph);
+  p.bias_wander_dph = worst_axis(p.gyro_bias.wander_dph);
   p.meets_target = (t.scale_factor_ppm <= 0.0 || p.scale_factor_ppm <= t.scale_factor_ppm) &&
-                   (t.bias_dph <= 0.0 || p.bias_dph <= t.bias_dph) &&
+                   (t.bias_dph <= 0.0 || p.bias_vs_experiment_dph <= t.bias_dph) &&
                    (t.misalignment_arcsec <= 0.0 || p.misalignment_arcsec <= t.misalignment_arcsec);
 }
 
@@ -125,6 +137,9 @@ PlanPoint evaluate_imu(const AttitudeSet& set, double dwell, const PlanOptions& 
         p.bound.std_coefficients[u] =
             std::isfinite(a.bound.gyro[u]) ? a.bound.gyro[u] : a.bound.gyro_gauge[u];
       }
+      const std::array<double, 3> constant = {a.bound.gyro[wxo], a.bound.gyro[wyo],
+                                              a.bound.gyro[wzo]};
+      p.gyro_bias = gyro_bias_figures_at(problem, s, z, z, a.estimated, constant, so, o.horizon_h);
     }
   }
   p.scale_factor_ppm = p.ladder.back().scale_factor_ppm;
@@ -132,6 +147,26 @@ PlanPoint evaluate_imu(const AttitudeSet& set, double dwell, const PlanOptions& 
   p.misalignment_arcsec = p.ladder.back().misalignment_arcsec;
   judge(p, o.target);
   return p;
+}
+
+// The bias figures of the norm alone: the GLS of the 9 observable combinations (the bound's
+// estimator; q's biases are its components 3..5) under the noise about its average.
+GyroBiasFigures norm_bias_figures(const StaticPositions& clean, const Coefficients& at,
+                                  const GyroNoiseOptions& noise, const CramerRaoBound& bound,
+                                  double horizon_h) {
+  std::vector<noise::Interval> dwells;
+  for (std::size_t k = 0; k < clean.dwell_s.size(); ++k)
+    dwells.push_back({clean.start_s[k], clean.dwell_s[k]});
+  GyroBiasFigures f = gyro_bias_schedule_figures(dwells, noise, horizon_h);
+  const Eigen::MatrixXd cov = gls_sandwich(residual_noise(clean, at, noise).cholesky,
+                                           residual_jacobian_observable(clean.N, at),
+                                           residual_covariance_about_average(clean, at, noise));
+  for (int a = 0; a < 3; ++a) {
+    const auto u = static_cast<std::size_t>(a);
+    f.vs_constant_dph[u] = bound.std_coefficients[static_cast<std::size_t>(wxo + a)];
+    f.vs_experiment_dph[u] = std::sqrt(std::max(0.0, cov(wxo + a, wxo + a)));
+  }
+  return f;
 }
 
 PlanPoint evaluate(const AttitudeSet& set, double dwell, const PlanOptions& o,
@@ -165,6 +200,7 @@ PlanPoint evaluate(const AttitudeSet& set, double dwell, const PlanOptions& o,
         1e6 * p.bound.std_coefficients[static_cast<std::size_t>(Kgx + i)] / o.preset[Kgx + i]);
     p.bias_dph = std::max(p.bias_dph, p.bound.std_coefficients[static_cast<std::size_t>(wxo + i)]);
   }
+  p.gyro_bias = norm_bias_figures(clean, o.preset, noise, p.bound, o.horizon_h);
   for (int i = Egxy; i <= Egzy; ++i) {
     p.misalignment_arcsec =
         std::max(p.misalignment_arcsec,
@@ -207,6 +243,7 @@ void PlanOptions::validate() const {
   noise.validate();
   for (double d : dwell_s) require_in_range("dwell_s", d, 1.0, 1e6);
   require_in_range("transition_s", transition_s, 0.0, 1e5);
+  require_in_range("horizon_h", horizon_h, 1e-3, 1e5);
   require_in_range("target.scale_factor_ppm", target.scale_factor_ppm, 0.0, 1e7);
   require_in_range("target.bias_dph", target.bias_dph, 0.0, 1e6);
   require_in_range("target.misalignment_arcsec", target.misalignment_arcsec, 0.0, 1e7);
@@ -240,7 +277,8 @@ PlanResult plan_experiment(const PlanOptions& options) {
         if (o.target.scale_factor_ppm > 0.0 && last.scale_factor_ppm > o.target.scale_factor_ppm) {
           return p.scale_factor_ppm;
         }
-        if (o.target.bias_dph > 0.0 && last.bias_dph > o.target.bias_dph) return p.bias_dph;
+        if (o.target.bias_dph > 0.0 && last.bias_vs_experiment_dph > o.target.bias_dph)
+          return p.bias_vs_experiment_dph;
         return p.misalignment_arcsec;
       };
       double worst = -1.0;
@@ -270,9 +308,11 @@ std::string PlanResult::summary() const {
     const PlanPoint& last = sp.points.back();
     if (!t.any()) {
       s += fmt::format(
-          "{} attitudes ({}): at {:.0f} s dwells the bound is {:.3g} ppm, {:.3g} "
-          "deg/h, {:.3g} arcsec\n",
-          sp.set.attitudes.size(), sp.set.name, last.dwell_s, last.scale_factor_ppm, last.bias_dph,
+          "{} attitudes ({}): at {:.0f} s dwells the bound is {:.3g} ppm, {:.3g} deg/h against "
+          "the experiment's average bias ({:.3g} against a constant bias; wander {:.3g} deg/h "
+          "over the {:g} h after it), {:.3g} arcsec\n",
+          sp.set.attitudes.size(), sp.set.name, last.dwell_s, last.scale_factor_ppm,
+          last.bias_vs_experiment_dph, last.bias_dph, last.bias_wander_dph, options.horizon_h,
           last.misalignment_arcsec);
     } else if (sp.dwell_reaching_target_s) {
       const auto it = std::find_if(sp.points.begin(), sp.points.end(), [&](const PlanPoint& p) {
@@ -280,9 +320,11 @@ std::string PlanResult::summary() const {
       });
       s += fmt::format(
           "{} attitudes ({}): dwell {:.0f} s per attitude reaches the target ({:.3g} ppm, {:.3g} "
-          "deg/h, {:.3g} arcsec; the experiment takes {:.1f} h)\n",
-          sp.set.attitudes.size(), sp.set.name, it->dwell_s, it->scale_factor_ppm, it->bias_dph,
-          it->misalignment_arcsec, it->experiment_s / 3600.0);
+          "deg/h against the experiment's average bias, {:.3g} arcsec; the experiment takes "
+          "{:.1f} h; the bias then wanders {:.3g} deg/h over the {:g} h after it)\n",
+          sp.set.attitudes.size(), sp.set.name, it->dwell_s, it->scale_factor_ppm,
+          it->bias_vs_experiment_dph, it->misalignment_arcsec, it->experiment_s / 3600.0,
+          it->bias_wander_dph, options.horizon_h);
     } else {
       std::string missed;
       auto miss = [&](const char* group, double floor, double target, const char* unit) {
@@ -292,7 +334,8 @@ std::string PlanResult::summary() const {
         }
       };
       miss("scale factor", last.scale_factor_ppm, t.scale_factor_ppm, "ppm");
-      miss("bias", last.bias_dph, t.bias_dph, "deg/h");
+      miss("bias (against the experiment's average)", last.bias_vs_experiment_dph, t.bias_dph,
+           "deg/h");
       miss("misalignment", last.misalignment_arcsec, t.misalignment_arcsec, "arcsec");
       s += fmt::format(
           "{} attitudes ({}): the target cannot be reached with dwells up to {:.0f} s: {}; the "

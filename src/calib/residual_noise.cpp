@@ -30,8 +30,13 @@ Eigen::MatrixXd ResidualNoise::whiten(const Eigen::MatrixXd& x) const {
   return cholesky.triangularView<Eigen::Lower>().solve(x);
 }
 
-ResidualNoise residual_noise(const StaticPositions& data, const Coefficients& at,
-                             const GyroNoiseOptions& noise) {
+namespace {
+
+// Cov(r) (the file comment of the header); with `about_average` each axis' dwell-mean
+// covariance C is replaced by P C P^T, P = I - 1 w^T (w the dwell lengths, normalised).
+Eigen::MatrixXd norm_residual_covariance(const StaticPositions& data, const Coefficients& at,
+                                         const GyroNoiseOptions& noise, bool about_average,
+                                         bool& correlated) {
   noise.validate();
   StaticPositions d = data;
   if (d.start_s.size() != d.dwell_s.size()) d.assume_back_to_back();
@@ -44,8 +49,7 @@ ResidualNoise residual_noise(const StaticPositions& data, const Coefficients& at
       throw_input_error("static positions", k + 1, "dwell must be positive");
     }
   }
-  ResidualNoise rn;
-  rn.correlated = !overlapping(d);
+  correlated = !overlapping(d);
   // Unit rate directions and the jitter term per position.
   Eigen::MatrixXd u(m, 3);
   Eigen::VectorXd jitter(m);
@@ -60,24 +64,38 @@ ResidualNoise residual_noise(const StaticPositions& data, const Coefficients& at
     }
     jitter[k] = j > 0.0 && w2 > 0.0 ? j * j * w.array().pow(4).sum() / w2 : 0.0;
   }
-  rn.covariance = Eigen::MatrixXd::Zero(m, m);
+  Eigen::MatrixXd cov = Eigen::MatrixXd::Zero(m, m);
   std::vector<noise::Interval> intervals;
+  Eigen::RowVectorXd weights(m);
   for (int k = 0; k < m; ++k) {
     const auto ks = static_cast<std::size_t>(k);
     // Overlapping dwells: place them far apart, so that only the diagonal survives below.
-    const double start = rn.correlated ? d.start_s[ks] : 1e12 * static_cast<double>(k);
+    const double start = correlated ? d.start_s[ks] : 1e12 * static_cast<double>(k);
     intervals.push_back({start, d.dwell_s[ks]});
+    weights[k] = d.dwell_s[ks];
   }
+  Eigen::MatrixXd P = Eigen::MatrixXd::Identity(m, m);
+  if (about_average) P -= Eigen::VectorXd::Ones(m) * (weights / weights.sum());
   Eigen::MatrixXd ca;
   for (int a = 0; a < 3; ++a) {
     const auto as = static_cast<std::size_t>(a);
     if (noise.axes[as].is_zero()) continue;
     if (a == 0 || !noise.uniform())
       ca = noise::dwell_mean_covariance(noise.axes[as], intervals, noise.flicker);
-    if (!rn.correlated) ca = Eigen::MatrixXd(ca.diagonal().asDiagonal());
-    rn.covariance += u.col(a).asDiagonal() * ca * u.col(a).asDiagonal();
+    if (!correlated) ca = Eigen::MatrixXd(ca.diagonal().asDiagonal());
+    const Eigen::MatrixXd c = about_average ? Eigen::MatrixXd(P * ca * P.transpose()) : ca;
+    cov += u.col(a).asDiagonal() * c * u.col(a).asDiagonal();
   }
-  rn.covariance.diagonal() += jitter;
+  cov.diagonal() += jitter;
+  return cov;
+}
+
+}  // namespace
+
+ResidualNoise residual_noise(const StaticPositions& data, const Coefficients& at,
+                             const GyroNoiseOptions& noise) {
+  ResidualNoise rn;
+  rn.covariance = norm_residual_covariance(data, at, noise, false, rn.correlated);
   if (!(rn.covariance.diagonal().minCoeff() > 0.0)) {
     throw_input_error("noise model", 0,
                       "a position has zero residual variance (all noise terms zero?): the "
@@ -89,6 +107,13 @@ ResidualNoise residual_noise(const StaticPositions& data, const Coefficients& at
   }
   rn.cholesky = llt.matrixL();
   return rn;
+}
+
+Eigen::MatrixXd residual_covariance_about_average(const StaticPositions& data,
+                                                  const Coefficients& at,
+                                                  const GyroNoiseOptions& noise) {
+  bool correlated = true;
+  return norm_residual_covariance(data, at, noise, true, correlated);
 }
 
 }  // namespace fogcal::calib

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -26,30 +27,57 @@ std::string set_label(const calib::AttitudeSet& set) {
                : fmt::format("{} ({} attitudes)", set.name, set.attitudes.size());
 }
 
+std::string wander_header(double horizon_h) {
+  return fmt::format("wander {:g} h", horizon_h);
+}
+
+// What the three bias columns are (calib/gyro_bias_figures.hpp).
+std::string bias_note(double horizon_h) {
+  return fmt::format(
+      "  (gyro bias, deg/h: const = against one constant bias for ever, the bound's std, which "
+      "under flicker includes the bias' own wander and depends on the band's longest "
+      "correlation time; avg = against the bias averaged over the experiment, what the "
+      "calibration achieves, and what the bias target is judged on; wander {:g} h = the bias "
+      "averaged over the {:g} h after the experiment against that average, the noise model "
+      "alone)\n",
+      horizon_h, horizon_h);
+}
+
 // With sources beyond the norm: K ppm, bias and misalignment of every rung side by side.
-std::string ladder_table(const calib::SetPlan& sp, const calib::PlanTarget& t) {
+std::string ladder_table(const calib::SetPlan& sp, const calib::PlanTarget& t, double horizon_h) {
   const auto& rungs = sp.points.front().ladder;
   std::string s = fmt::format(
       "attitude set {} ({} attitudes), hand-rotated (single-axis turns), bound per source set:\n",
       sp.set.name, sp.set.attitudes.size());
-  std::string head = fmt::format("  {:>10}  {:>10}", "dwell", "experiment");
-  for (const char* g : {"K ppm", "bias deg/h", "misal arcsec"}) {
-    for (const calib::PlanRung& r : rungs)
-      head += fmt::format("  {:>22}", fmt::format("{} {}", g, r.sources));
+  // Columns as wide as their headers: K, bias against a constant, misalignment per rung, then
+  // the bias against the experiment's average and the wander of the requested sources.
+  std::vector<std::string> heads;
+  for (const char* g : {"K ppm", "bias const deg/h", "misal arcsec"}) {
+    for (const calib::PlanRung& r : rungs) heads.push_back(fmt::format("{} {}", g, r.sources));
   }
+  heads.push_back("bias avg deg/h");
+  heads.push_back(wander_header(horizon_h));
+  std::string head = fmt::format("  {:>10}  {:>10}", "dwell", "experiment");
+  for (const std::string& h : heads) head += fmt::format("  {}", h);
   s += head + (t.any() ? "  target\n" : "\n");
   for (const calib::PlanPoint& p : sp.points) {
+    std::vector<double> v;
+    for (const calib::PlanRung& r : p.ladder) v.push_back(r.scale_factor_ppm);
+    for (const calib::PlanRung& r : p.ladder) v.push_back(r.bias_dph);
+    for (const calib::PlanRung& r : p.ladder) v.push_back(r.misalignment_arcsec);
+    v.push_back(p.bias_vs_experiment_dph);
+    v.push_back(p.bias_wander_dph);
     s += fmt::format("  {:>10}  {:>10}", duration_text(p.dwell_s), duration_text(p.experiment_s));
-    for (const calib::PlanRung& r : p.ladder) s += fmt::format("  {:>22.3g}", r.scale_factor_ppm);
-    for (const calib::PlanRung& r : p.ladder) s += fmt::format("  {:>22.3g}", r.bias_dph);
-    for (const calib::PlanRung& r : p.ladder)
-      s += fmt::format("  {:>22.3g}", r.misalignment_arcsec);
+    for (std::size_t c = 0; c < v.size() && c < heads.size(); ++c)
+      s += fmt::format("  {:>{}.3g}", v[c], heads[c].size());
     s += t.any() ? (p.meets_target ? "  met\n" : "  -\n") : "\n";
   }
   s += "  (worst axis per group; misal: under the norm alone the individual misalignments are "
        "not determined and the gauge-fixed std(Egij+Egji)/2 is shown, with the vertical or the "
        "rotations the individual ones relative to the accelerometer frame; the 24 cube "
-       "attitudes are toured by 90 deg turns about body axes)\n";
+       "attitudes are toured by 90 deg turns about body axes; bias avg and wander of " +
+       sp.points.front().ladder.back().sources + ")\n";
+  s += bias_note(horizon_h);
   return s;
 }
 
@@ -60,19 +88,22 @@ std::string plan_table(const calib::PlanResult& r) {
   std::string s;
   for (const calib::SetPlan& sp : r.sets) {
     if (!sp.points.empty() && !sp.points.front().ladder.empty()) {
-      s += ladder_table(sp, t);
+      s += ladder_table(sp, t, r.options.horizon_h);
       continue;
     }
     s += fmt::format("attitude set {} ({} attitudes), {:.0f} s between dwells:\n", sp.set.name,
                      sp.set.attitudes.size(), r.options.transition_s);
-    s += fmt::format("  {:>10}  {:>10}  {:>10}  {:>11}  {:>12}{}\n", "dwell", "experiment", "K ppm",
-                     "bias deg/h", "misal arcsec", t.any() ? "  target" : "");
+    s += fmt::format("  {:>10}  {:>10}  {:>10}  {:>16}  {:>14}  {:>12}  {:>12}{}\n", "dwell",
+                     "experiment", "K ppm", "bias const deg/h", "bias avg deg/h",
+                     wander_header(r.options.horizon_h), "misal arcsec", t.any() ? "  target" : "");
     for (const calib::PlanPoint& p : sp.points) {
-      s += fmt::format("  {:>10}  {:>10}  {:>10.3g}  {:>11.3g}  {:>12.3g}{}\n",
-                       duration_text(p.dwell_s), duration_text(p.experiment_s), p.scale_factor_ppm,
-                       p.bias_dph, p.misalignment_arcsec,
-                       t.any() ? (p.meets_target ? "  met" : "  -") : "");
+      s +=
+          fmt::format("  {:>10}  {:>10}  {:>10.3g}  {:>16.3g}  {:>14.3g}  {:>12.3g}  {:>12.3g}{}\n",
+                      duration_text(p.dwell_s), duration_text(p.experiment_s), p.scale_factor_ppm,
+                      p.bias_dph, p.bias_vs_experiment_dph, p.bias_wander_dph,
+                      p.misalignment_arcsec, t.any() ? (p.meets_target ? "  met" : "  -") : "");
     }
+    s += bias_note(r.options.horizon_h);
   }
   return s;
 }
@@ -89,9 +120,14 @@ nlohmann::ordered_json plan_json(const calib::PlanResult& r) {
   j["target"] = {{"scale_factor_ppm", o.target.scale_factor_ppm},
                  {"bias_dph", o.target.bias_dph},
                  {"misalignment_arcsec", o.target.misalignment_arcsec}};
+  j["horizon_h"] = o.horizon_h;
   j["bound_note"] =
       "Cramer-Rao bound, 1-sigma; scale factor and bias the worst axis, misalignment the worst "
-      "of the six with the antisymmetric parts gauge-fixed (std(Egij) = std(Egij+Egji)/2)";
+      "of the six with the antisymmetric parts gauge-fixed (std(Egij) = std(Egij+Egji)/2); "
+      "bias_dph against one constant bias for ever, bias_vs_experiment_dph against the bias "
+      "averaged over the experiment (what the calibration achieves; the bias target is judged "
+      "on it), bias_wander_dph the bias averaged over the horizon_h hours after the experiment "
+      "against that average (gyro_bias: per axis)";
   nlohmann::ordered_json sets = nlohmann::ordered_json::array();
   for (const calib::SetPlan& sp : r.sets) {
     nlohmann::ordered_json js;
@@ -105,6 +141,9 @@ nlohmann::ordered_json plan_json(const calib::PlanResult& r) {
       jp["scale_factor_ppm"] = p.scale_factor_ppm;
       jp["bias_dph"] = p.bias_dph;
       jp["misalignment_arcsec"] = p.misalignment_arcsec;
+      jp["bias_vs_experiment_dph"] = p.bias_vs_experiment_dph;
+      jp["bias_wander_dph"] = p.bias_wander_dph;
+      jp["gyro_bias"] = calib::gyro_bias_json(p.gyro_bias);
       if (!p.ladder.empty()) {
         nlohmann::ordered_json lj = nlohmann::ordered_json::array();
         for (const calib::PlanRung& g : p.ladder) {
@@ -135,12 +174,12 @@ std::string plan_csv(const calib::PlanResult& r) {
   std::string s = "set,dwell_s,experiment_s";
   for (int i = 0; i < kNumCoefficients; ++i)
     s += fmt::format(",{}", kCoefficientNames[static_cast<std::size_t>(i)]);
-  s += "\n";
+  s += ",bias_vs_experiment_dph,bias_wander_dph\n";
   for (const calib::SetPlan& sp : r.sets) {
     for (const calib::PlanPoint& p : sp.points) {
       s += fmt::format("{},{},{}", sp.set.name, p.dwell_s, p.experiment_s);
       for (double v : p.bound.std_coefficients) s += fmt::format(",{:.9g}", v);
-      s += "\n";
+      s += fmt::format(",{:.9g},{:.9g}\n", p.bias_vs_experiment_dph, p.bias_wander_dph);
     }
   }
   return s;
@@ -155,7 +194,8 @@ FigurePage plan_figure(const calib::PlanResult& r) {
   const calib::PlanTarget& t = r.options.target;
   const Group groups[] = {
       {"scale factor, ppm (worst axis)", &calib::PlanPoint::scale_factor_ppm, t.scale_factor_ppm},
-      {"bias, deg/h (worst axis)", &calib::PlanPoint::bias_dph, t.bias_dph},
+      {"bias vs the experiment's average, deg/h (worst axis)",
+       &calib::PlanPoint::bias_vs_experiment_dph, t.bias_dph},
       {"misalignment, arcsec (worst)", &calib::PlanPoint::misalignment_arcsec,
        t.misalignment_arcsec}};
   FigurePage page;

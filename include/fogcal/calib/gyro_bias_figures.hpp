@@ -22,10 +22,16 @@
 #pragma once
 
 #include <array>
+#include <vector>
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
 
 #include "fogcal/calib/imu_least_squares.hpp"
 #include "fogcal/calib/imu_problem.hpp"
+#include "fogcal/noise/dwell_covariance.hpp"
 #include "fogcal/noise/flicker.hpp"
+#include "fogcal/sim/gyro_noise.hpp"
 
 namespace fogcal::calib {
 
@@ -44,5 +50,29 @@ GyroBiasFigures gyro_bias_figures(const ImuProblem& problem, const SourceSet& s,
                                   const ImuParameters& start, const ImuSolution& solution,
                                   const ImuParameterFlags& estimated,
                                   const ImuSolveOptions& options, double horizon_h);
+
+/// The same at a point z without a solution (the planner: z the truth of a noise-free schedule,
+/// weights at `weights_at`); `vs_constant_dph` is taken as given (the bound's bias std).
+GyroBiasFigures gyro_bias_figures_at(const ImuProblem& problem, const SourceSet& s,
+                                     const ImuParameters& z, const ImuParameters& weights_at,
+                                     const ImuParameterFlags& estimated,
+                                     const std::array<double, 3>& vs_constant_dph,
+                                     const ImuSolveOptions& options, double horizon_h);
+
+/// The covariance of a generalised least-squares estimate whose weights are (L L^T)^-1 when
+/// the data have covariance `c`: A c A^T, A = (J_w^T J_w)^-1 J_w^T L^-1, J_w = L^-1 J
+/// (columns x columns of `jacobian`). With c the weights' own covariance it is (J_w^T J_w)^-1.
+Eigen::MatrixXd gls_sandwich(const Eigen::MatrixXd& weight_factor, const Eigen::MatrixXd& jacobian,
+                             const Eigen::MatrixXd& c);
+
+/// The horizon, the band, the experiment's span and the wander per axis (the figures that do
+/// not depend on the estimator) for a schedule of `dwells` (weights proportional to their
+/// lengths) under `noise`; vs_experiment and vs_constant are left to the caller.
+GyroBiasFigures gyro_bias_schedule_figures(const std::vector<noise::Interval>& dwells,
+                                           const GyroNoiseOptions& noise, double horizon_h);
+
+/// The figures as JSON (`gyro_bias` of calibrate and plan): per axis vs_experiment_average_dph,
+/// wander_dph, vs_constant_dph; horizon_h, experiment_h, flicker_band_s and a note.
+nlohmann::ordered_json gyro_bias_json(const GyroBiasFigures& figures);
 
 }  // namespace fogcal::calib

@@ -11,12 +11,22 @@
 /// sums Egij + Egji are observable and the individual misalignments are gauge-fixed,
 /// std(Egij) = std(sum)/2).
 ///
+/// The gyro bias is given three ways (calib/gyro_bias_figures.hpp, docs/calibration.md §11):
+/// the bound's std (`bias_dph`: the error against one constant bias for ever, which under
+/// flicker depends on the band's longest correlation time and includes the bias' own wander),
+/// the error against the bias averaged over the experiment (`bias_vs_experiment_dph`: what the
+/// calibration achieves; the sandwich A C_avg A^T of the fit's gain, for the norm alone the
+/// 9-combination GLS of the bound) and the wander of the bias averaged over the `horizon_h`
+/// hours after the experiment against that average (`bias_wander_dph`, the noise model alone).
+///
 /// A target (K ppm, bias deg/h, misalignment arcsec) is reached at the shortest dwell of the
-/// grid where every group is at or below it. When no dwell reaches it, the planner says which
-/// noise term sets the floor: the bound at the longest dwell is recomputed with each term of
-/// the noise model alone, and the term whose bound comes closest to the full one is named.
-/// Bias instability (flicker) does not average away, so the floor is often reached within the
-/// grid.
+/// grid where every group is at or below it; the bias target is judged against the
+/// experiment's average (what a calibration achieves; the wander after it is a property of the
+/// sensor, not of the experiment). When no dwell reaches it, the planner says which noise term
+/// sets the floor: the figure at the longest dwell is recomputed with each term of the noise
+/// model alone, and the term whose figure comes closest to the full one is named. Bias
+/// instability (flicker) does not average away with longer dwells (the dwell means wander
+/// between attitudes), so the floor is often reached within the grid.
 ///
 /// Sources (`sources`, default the norm alone: the gyro-only bound above). With the vertical or
 /// the rotations the experiment is a hand-rotated one with accelerometers: the schedule of
@@ -38,6 +48,7 @@
 #include <vector>
 
 #include "fogcal/calib/cramer_rao.hpp"
+#include "fogcal/calib/gyro_bias_figures.hpp"
 #include "fogcal/calib/imu_problem.hpp"
 #include "fogcal/geo/attitude.hpp"
 #include "fogcal/geo/geodetic.hpp"
@@ -72,6 +83,7 @@ struct PlanOptions {
   PlanTarget target;
   SourceSet sources = SourceSet::only_norm();
   AccelNoiseOptions accel_noise;  ///< with the vertical or rotation sources
+  double horizon_h = 24.0;        ///< of the bias wander after the experiment
   void validate() const;          ///< OptionError naming the field
 };
 
@@ -88,10 +100,13 @@ struct PlanPoint {
   double dwell_s = 0.0;
   double experiment_s = 0.0;  ///< total time: dwells and transitions
   CramerRaoBound bound;
-  double scale_factor_ppm = 0.0;     ///< worst axis
-  double bias_dph = 0.0;             ///< worst axis
-  double misalignment_arcsec = 0.0;  ///< worst misalignment (gauge-fixed)
-  bool meets_target = false;
+  double scale_factor_ppm = 0.0;        ///< worst axis
+  double bias_dph = 0.0;                ///< worst axis, against one constant bias
+  double misalignment_arcsec = 0.0;     ///< worst misalignment (gauge-fixed)
+  double bias_vs_experiment_dph = 0.0;  ///< worst axis, against the experiment's average
+  double bias_wander_dph = 0.0;         ///< worst axis, over horizon_h after the experiment
+  GyroBiasFigures gyro_bias;            ///< the three figures per axis (the requested sources)
+  bool meets_target = false;            ///< K, bias against the experiment's average, misal
   /// With sources beyond the norm: the ladder up to the requested set (the last rung is the
   /// point's own summary).
   std::vector<PlanRung> ladder;

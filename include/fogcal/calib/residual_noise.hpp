@@ -40,4 +40,11 @@ struct ResidualNoise {
 ResidualNoise residual_noise(const StaticPositions& data, const Coefficients& at,
                              const GyroNoiseOptions& noise);
 
+/// The same covariance with each axis' dwell-mean noise taken about its average over the dwells
+/// (weighted by their lengths): C -> P C P^T, P = I - 1 w^T, the part of the noise a bias
+/// estimate cannot absorb (calib/gyro_bias_figures.hpp). Singular in general: no factor.
+Eigen::MatrixXd residual_covariance_about_average(const StaticPositions& data,
+                                                  const Coefficients& at,
+                                                  const GyroNoiseOptions& noise);
+
 }  // namespace fogcal::calib
