@@ -190,12 +190,13 @@ FigurePage plan_figure(const calib::PlanResult& r) {
     const char* label;
     double calib::PlanPoint::*value;
     double target;
+    double calib::PlanPoint::*dashed = nullptr;  ///< a second figure per set, dashed
   };
   const calib::PlanTarget& t = r.options.target;
   const Group groups[] = {
       {"scale factor, ppm (worst axis)", &calib::PlanPoint::scale_factor_ppm, t.scale_factor_ppm},
-      {"bias vs the experiment's average, deg/h (worst axis)",
-       &calib::PlanPoint::bias_vs_experiment_dph, t.bias_dph},
+      {"bias, deg/h: vs average, dashed vs constant", &calib::PlanPoint::bias_vs_experiment_dph,
+       t.bias_dph, &calib::PlanPoint::bias_dph},
       {"misalignment, arcsec (worst)", &calib::PlanPoint::misalignment_arcsec,
        t.misalignment_arcsec}};
   FigurePage page;
@@ -209,17 +210,22 @@ FigurePage plan_figure(const calib::PlanResult& r) {
     f.height_px = 360;
     f.key = "top right";
     for (std::size_t k = 0; k < r.sets.size(); ++k) {
-      Series s;
-      s.name = set_label(r.sets[k].set);
-      s.style = "linespoints";
-      s.color = std::string(kOkabeIto[(k + 5) % kOkabeIto.size()]);
-      s.point_type = 7;
-      s.point_size = 0.7;
-      for (const calib::PlanPoint& p : r.sets[k].points) {
-        s.x.push_back(p.dwell_s);
-        s.y.push_back(p.*g.value);
+      for (auto value : {g.value, g.dashed}) {
+        if (value == nullptr) continue;
+        Series s;
+        s.name = set_label(r.sets[k].set) + (value == g.value ? "" : " vs constant");
+        s.in_key = value == g.value;
+        s.style = "linespoints";
+        s.color = std::string(kOkabeIto[(k + 5) % kOkabeIto.size()]);
+        s.dash = value == g.value ? 0 : 2;
+        s.point_type = 7;
+        s.point_size = 0.7;
+        for (const calib::PlanPoint& p : r.sets[k].points) {
+          s.x.push_back(p.dwell_s);
+          s.y.push_back(p.*value);
+        }
+        f.series.push_back(std::move(s));
       }
-      f.series.push_back(std::move(s));
     }
     if (g.target > 0.0 && !r.sets.empty()) {
       Series s;

@@ -6,6 +6,7 @@
 
 #include "fogcal/core/error.hpp"
 #include "fogcal/sim/attitudes.hpp"
+#include "fogcal/sim/rotation_simulator.hpp"
 
 namespace fogcal::calib {
 namespace {
@@ -144,6 +145,76 @@ TEST(Planner, AnyScheduleTheRotationsDetermineIsPlanned) {
   } catch (const OptionError& e) {
     EXPECT_NE(std::string(e.what()).find("at least 3"), std::string::npos) << e.what();
   }
+}
+
+// White rate noise alone: the dwell means are independent, Var m_k = N^2/T_k, and the bias
+// averaged over the dwells (weights T_k / sum T) has variance N^2 / sum T_k. A constant error of
+// every dwell mean is absorbed by the bias alone, so the error against the experiment's average
+// has the variance of the error against a constant minus that of the average:
+//   vs_experiment^2 = vs_constant^2 - N^2 / sum T_k
+// (an identity of the estimator, not the sandwich's own arithmetic).
+void expect_white_identity(const PlanPoint& p, double arw_deg_rth, double total_dwell_s) {
+  const double avg_var = arw_deg_rth * arw_deg_rth * 3600.0 / total_dwell_s;  // (deg/h)^2
+  for (std::size_t a = 0; a < 3; ++a) {
+    const double c = p.gyro_bias.vs_constant_dph[a], e = p.gyro_bias.vs_experiment_dph[a];
+    ASSERT_TRUE(std::isfinite(c) && std::isfinite(e)) << a;
+    EXPECT_LT(e, c) << a;
+    EXPECT_NEAR(e * e, c * c - avg_var, 1e-4 * c * c) << a;
+  }
+}
+
+TEST(Planner, ExperimentAverageBiasIsTheConstantBiasLessTheAverageUnderWhiteNoise) {
+  // The norm alone: 24 dwells of 300 s.
+  PlanOptions o = white_only(0.0005);
+  o.dwell_s = {300.0};
+  const PlanResult r = plan_experiment(o);
+  expect_white_identity(r.sets[0].points[0], 0.0005, 24 * 300.0);
+  // White noise leaves no wander to the average beyond its own: Var(m_H - avg) over 24 h.
+  const double wander =
+      0.0005 * std::sqrt(1.0 / 24.0 + 3600.0 / (24 * 300.0));  // deg/h: N^2/H + N^2/sum T
+  EXPECT_NEAR(r.sets[0].points[0].bias_wander_dph, wander, 1e-9);
+  // The hand-rotated schedule with the vertical and the rotations: the same identity over the
+  // dwells' averaged lengths.
+  o.sources = SourceSet::all();
+  const PlanResult imu = plan_experiment(o);
+  RotationSimOptions sim = RotationSimOptions::noise_free();
+  sim.means_only = true;
+  sim.schedule.dwell_s = 300.0;
+  double total = 0.0;
+  for (const ImuDwell& d : simulate_rotation_schedule(sim).means.dwells) total += d.dwell_s;
+  expect_white_identity(imu.sets[0].points[0], 0.0005, total);
+}
+
+TEST(Planner, BiasTargetIsJudgedAgainstTheExperimentAverage) {
+  // The paper's sensor: flicker makes the constant-bias figure several times the
+  // experiment-average one; a bias target between them is met (what a calibration achieves),
+  // and the summary says against what.
+  PlanOptions o;
+  o.dwell_s = {300.0, 3000.0};
+  const PlanResult probe = plan_experiment(o);
+  const PlanPoint& p = probe.sets[0].points[0];
+  EXPECT_LT(p.bias_vs_experiment_dph, 0.5 * p.bias_dph);
+  EXPECT_GT(p.bias_wander_dph, p.bias_vs_experiment_dph);
+  o.target = {0.0, 0.5 * (p.bias_vs_experiment_dph + p.bias_dph), 0.0};
+  const PlanResult r = plan_experiment(o);
+  ASSERT_TRUE(r.sets[0].dwell_reaching_target_s);
+  EXPECT_DOUBLE_EQ(*r.sets[0].dwell_reaching_target_s, 300.0);
+  EXPECT_NE(r.summary().find("against the experiment's average bias"), std::string::npos)
+      << r.summary();
+  // Below the experiment-average floor: not reached, flicker named.
+  o.target = {0.0, 0.5 * p.bias_vs_experiment_dph, 0.0};
+  const PlanResult floor = plan_experiment(o);
+  EXPECT_FALSE(floor.sets[0].dwell_reaching_target_s);
+  EXPECT_EQ(floor.sets[0].limiting_term, "bias instability (flicker)");
+  EXPECT_NE(floor.summary().find("bias (against the experiment's average) reaches only"),
+            std::string::npos)
+      << floor.summary();
+  // A longer horizon: the flicker wanders further.
+  o.target = {};
+  o.horizon_h = 240.0;
+  EXPECT_GT(plan_experiment(o).sets[0].points[0].bias_wander_dph, p.bias_wander_dph);
+  o.horizon_h = 0.0;
+  EXPECT_THROW(plan_experiment(o), OptionError);
 }
 
 TEST(Planner, BadOptionsNameTheField) {
