@@ -17,7 +17,7 @@ namespace {
 struct AllanArgs {
   std::string file, coefficients;
   bool full_overlap = false, force = false;
-  report::AllanInputOptions in;
+  AllanInputOptions in;
   InputFlags input;
   report::AllanReportOptions o;
   report::AllanOutputs outputs;
@@ -34,7 +34,7 @@ void run(AllanArgs& a) {
   a.o.allan.overlap = a.full_overlap ? noise::AllanOverlap::full : noise::AllanOverlap::fast;
   a.o.validate();  // the library judges every value (a.in when reading)
   report::ProgressReporter progress(stderr, a.progress.options());
-  report::AllanInput input = report::read_allan_input(a.file, a.in, progress.fraction("reading"));
+  AllanInput input = read_allan_input(a.file, a.in, progress.fraction("reading"));
   progress.finish();
   fmt::print("{}\n", input.summary());
   const report::AllanReport r =
@@ -69,7 +69,7 @@ void register_allan(CLI::App& app) {
   sub->add_option_function<std::string>(
       "--axes",
       [a](const std::string& s) {
-        a->in.axes = report::parse_allan_axes(s);
+        a->in.axes = parse_allan_axes(s);
         a->in.axes_explicit = true;
       },
       "Axes to analyse, comma-separated: gx,gy,gz,ax,ay,az (default: all the log has)");

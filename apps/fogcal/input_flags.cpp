@@ -58,7 +58,7 @@ void InputFlags::apply(StaticDataOptions& o) const {
   o.csv = csv;
 }
 
-void InputFlags::apply(report::AllanInputOptions& o) const {
+void InputFlags::apply(AllanInputOptions& o) const {
   o.format = format;
   o.gyro_unit = gyro_unit;
   o.accel_unit = accel_unit;

@@ -5,11 +5,11 @@
 
 #include <CLI/CLI.hpp>
 
+#include "fogcal/io/allan_input.hpp"
 #include "fogcal/io/delimited_csv.hpp"
 #include "fogcal/io/imu_samples.hpp"
 #include "fogcal/io/log_format.hpp"
 #include "fogcal/io/static_data.hpp"
-#include "fogcal/report/allan_input.hpp"
 
 namespace fogcal::cli {
 
@@ -28,7 +28,7 @@ struct InputFlags {
   ImuSamplesOptions imu_samples() const;
   /// Sets the input fields of `o` (the rest, e.g. the segment detector, stays).
   void apply(StaticDataOptions& o) const;
-  void apply(report::AllanInputOptions& o) const;
+  void apply(AllanInputOptions& o) const;
 };
 
 }  // namespace fogcal::cli

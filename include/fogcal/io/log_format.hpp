@@ -1,6 +1,6 @@
 /// @file
 /// The one table of the input formats fogcal reads, and the one format detector every loader
-/// uses (io/imu_samples.hpp, io/static_data.hpp, io/imu_reader.hpp, report/allan_input.hpp).
+/// uses (io/imu_samples.hpp, io/static_data.hpp, io/imu_reader.hpp, io/allan_input.hpp).
 ///
 /// Each row: the format's name (`--format NAME`), what it holds (position means, samples read
 /// whole, or a stream of IMU samples), the extensions that decide it, and a one-line

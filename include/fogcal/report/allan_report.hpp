@@ -31,10 +31,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "fogcal/io/allan_input.hpp"
 #include "fogcal/noise/allan.hpp"
 #include "fogcal/noise/allan_fit.hpp"
 #include "fogcal/noise/noise_model_file.hpp"
-#include "fogcal/report/allan_input.hpp"
 #include "fogcal/report/allan_static_check.hpp"
 #include "fogcal/report/figure.hpp"
 

@@ -28,7 +28,7 @@
 #include <string>
 #include <vector>
 
-#include "fogcal/report/allan_input.hpp"
+#include "fogcal/io/allan_input.hpp"
 
 namespace fogcal::report {
 

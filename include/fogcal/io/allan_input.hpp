@@ -43,7 +43,7 @@
 #include "fogcal/io/log_format.hpp"
 #include "fogcal/model/coefficients.hpp"
 
-namespace fogcal::report {
+namespace fogcal {
 
 /// The six sensor axes, gyro first (index = position in AllanInput::rate).
 enum class AllanAxis : int { gx = 0, gy, gz, ax, ay, az };
@@ -124,4 +124,4 @@ std::array<bool, kAllanAxes> parse_allan_axes(std::string_view list);
 AllanInput read_allan_input(const std::filesystem::path& path, const AllanInputOptions& options,
                             const std::function<void(double)>& progress = {});
 
-}  // namespace fogcal::report
+}  // namespace fogcal

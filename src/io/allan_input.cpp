@@ -1,4 +1,4 @@
-#include "fogcal/report/allan_input.hpp"
+#include "fogcal/io/allan_input.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -14,7 +14,7 @@
 #include "fogcal/io/samples_csv.hpp"
 #include "fogcal/model/fog_model.hpp"
 
-namespace fogcal::report {
+namespace fogcal {
 
 namespace fs = std::filesystem;
 
@@ -269,4 +269,4 @@ AllanInput read_allan_input(const fs::path& path, const AllanInputOptions& o,
   return in;
 }
 
-}  // namespace fogcal::report
+}  // namespace fogcal
