@@ -94,8 +94,11 @@ if(FOGCAL_FUZZ)
   # instrumented the bulk of the fuzz build; sim and noise are simulators and the Allan fit
   # around one reader each. They are compiled plain at -O0 (a quarter of the time), except the
   # files that hold the readers, compiled on their own and instrumented.
-  set(FOGCAL_FUZZ_PLAIN_MODULES noise sim optim nav calib)
-  set(FOGCAL_FUZZ_READER_SOURCES ${PROJECT_SOURCE_DIR}/src/calib/prior.cpp
+  # The coefficient-set reader lives in judge (it maps a recalibration's covariance through
+  # calib's gauge), so judge is built plain too, its reader file instrumented.
+  set(FOGCAL_FUZZ_PLAIN_MODULES noise sim optim nav calib judge)
+  set(FOGCAL_FUZZ_READER_SOURCES ${PROJECT_SOURCE_DIR}/src/judge/coefficient_set.cpp
+      ${PROJECT_SOURCE_DIR}/src/calib/prior.cpp
       ${PROJECT_SOURCE_DIR}/src/calib/mcs_study.cpp ${PROJECT_SOURCE_DIR}/src/noise/noise_model_file.cpp
       ${PROJECT_SOURCE_DIR}/src/sim/trajectory.cpp)
 endif()

@@ -7,9 +7,12 @@ foreach(source IN LISTS FOGCAL_FUZZ_SOURCES)
   get_filename_component(name ${source} NAME_WE)
   string(REGEX REPLACE "_fuzz$" "" name ${name})
   add_executable(fuzz_${name} ${source})
-  # The scenario and prior readers live in calib; every other reader in io, model, noise or sim.
+  # The scenario and prior readers live in calib, the coefficient sets in judge; every other
+  # reader in io, model, noise or sim.
   if(name MATCHES "^(mcs_scenario|prior)$")
     set(libs fogcal_calib)
+  elseif(name STREQUAL "coefficient_set")
+    set(libs fogcal_judge)
   else()
     set(libs fogcal_io fogcal_sim fogcal_noise fogcal_model)
   endif()
