@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "fogcal/core/error.hpp"
+#include "fogcal/geo/units.hpp"
 
 namespace fogcal {
 
@@ -86,18 +87,20 @@ std::vector<Piece> split_at_gaps(const ImuSamples& log, const std::vector<Run>& 
   return out;
 }
 
-// The transition between kept dwells k and k + 1, or nothing (and why) when a time step in it is
-// not the nominal interval.
+// The transition from kept dwell k to kept dwell k + 1, between the static parts `from` and `to`
+// (the dwells themselves, or a short piece of the same dwell split off at a gap: same attitude),
+// or nothing (and why) when a time step in it is not the nominal interval.
 std::optional<ImuTransition> cut_transition(const ImuSamples& log, const ImuDwellData& d, int k,
+                                            const StaticSegment& from, const StaticSegment& to,
                                             const DwellExtractionOptions& o, std::string& why) {
   const ImuDwell& a = d.dwells[static_cast<std::size_t>(k)];
   const ImuDwell& b = d.dwells[static_cast<std::size_t>(k + 1)];
   // Start and end inside the averaged (static) parts, at most half a dwell deep.
   const auto margin = static_cast<std::size_t>(o.margin_samples);
-  const std::size_t m_a = std::min(margin, (a.end - a.begin) / 2);
-  const std::size_t m_b = std::min(margin, (b.end - b.begin) / 2);
-  const std::size_t begin = std::max<std::size_t>(a.end - m_a, 1);
-  const std::size_t end = b.begin + m_b;
+  const std::size_t m_a = std::min(margin, (from.end - from.begin) / 2);
+  const std::size_t m_b = std::min(margin, (to.end - to.begin) / 2);
+  const std::size_t begin = std::max<std::size_t>(from.end - m_a, 1);
+  const std::size_t end = to.begin + m_b;
   for (std::size_t i = begin; i < end; ++i) {
     const double step = log.t_s[i] - log.t_s[i - 1];
     if (std::abs(step - log.dt_s) > o.step_tolerance * log.dt_s) {
@@ -117,6 +120,55 @@ std::optional<ImuTransition> cut_transition(const ImuSamples& log, const ImuDwel
   const auto cols = static_cast<Eigen::Index>(end - begin + 1);
   t.gyro = log.gyro.middleRows(first, cols).transpose();
   return t;
+}
+
+// One turn between kept dwells as planned: the pieces it starts and ends in, whether it was kept.
+struct Turn {
+  std::string from, to;  // labels of the kept dwells
+  std::size_t start = 0, end = 0;
+  bool kept = false;
+  std::string refused;  // why a short piece could not anchor it (tilted from its dwell)
+};
+
+// The angle between the mean specific forces of two static parts, rad.
+double tilt_between(const ImuSamples& log, const StaticSegment& a, const StaticSegment& b,
+                    double reject_sigma) {
+  const Eigen::Vector3d fa = robust_mean(log.accel, a.begin, a.end, reject_sigma);
+  const Eigen::Vector3d fb = robust_mean(log.accel, b.begin, b.end, reject_sigma);
+  return std::atan2(fa.cross(fb).norm(), fa.dot(fb));
+}
+
+// What happens to the turns around the dropped piece p (of all the pieces), for its warning.
+std::string dropped_piece_role(const std::vector<Piece>& pieces, std::size_t p,
+                               const std::vector<Turn>& turns, bool kept_before, bool kept_after) {
+  std::vector<std::string> parts;
+  for (const Turn& t : turns) {
+    if (pieces[t.start].run == pieces[t.end].run) continue;  // pieces of one dwell: no turn
+    const std::string name = fmt::format("the turn from dwell {} to dwell {}", t.from, t.to);
+    if (!t.kept && t.start <= p && p <= t.end) {
+      parts.push_back(name + " is dropped for a gap (see its warning)" + t.refused);
+    } else if (t.start == p) {
+      parts.push_back(
+          fmt::format("it remains the static start of {} (same attitude as {})", name, t.from));
+    } else if (t.end == p) {
+      parts.push_back(
+          fmt::format("it remains the static end of {} (same attitude as {})", name, t.to));
+    } else if (t.start < p && p < t.end) {
+      parts.push_back(name + " is integrated through it");
+    }
+  }
+  if (parts.empty()) {
+    const bool split = pieces[p].label.find('.') != std::string::npos;
+    const std::string what = split ? "the last static part" : "the last dwell";
+    if (!kept_after) parts.push_back(what + ": no turn follows it");
+    if (!kept_before)
+      parts.push_back(split ? "the first static part: no turn precedes it"
+                            : "the first dwell: no turn precedes it");
+    if (parts.empty()) parts.push_back("no turn needs it");
+  }
+  std::string s;
+  for (const std::string& x : parts) s += (s.empty() ? "" : "; ") + x;
+  return s;
 }
 
 }  // namespace
@@ -150,6 +202,7 @@ void DwellExtractionOptions::validate() const {
   require_in_range("dwells.max_gap_s", max_gap_s, 0.0, 1e6);
   require_in_range("dwells.margin_samples", margin_samples, 1, 100000);
   require_in_range("dwells.step_tolerance", step_tolerance, 1e-6, 0.5);
+  require_in_range("dwells.anchor_tilt_rad", anchor_tilt_rad, 0.0, 0.1);
 }
 
 ImuDwellData extract_imu_dwells(const ImuSamples& log, const DwellExtractionOptions& o) {
@@ -174,9 +227,11 @@ ImuDwellData extract_imu_dwells(const ImuSamples& log, const DwellExtractionOpti
     (in_dwell ? d.warnings : d.transition_warnings).push_back(describe_time_gaps(gaps));
   }
   const double max_gap = o.max_gap_for(log.dt_s);
-  std::vector<std::size_t> run_of;  // per kept dwell
-  std::size_t dropped = 0;
-  for (const Piece& r : split_at_gaps(log, runs, max_gap, d.warnings)) {
+  const std::vector<Piece> pieces = split_at_gaps(log, runs, max_gap, d.warnings);
+  std::vector<std::size_t> piece_of;  // per kept dwell, its index in pieces
+  std::vector<double> dropped_s(pieces.size(), 0.0);
+  for (std::size_t p = 0; p < pieces.size(); ++p) {
+    const Piece& r = pieces[p];
     ImuDwell w;
     w.label = r.label;
     w.begin = r.segment.begin;
@@ -184,18 +239,16 @@ ImuDwellData extract_imu_dwells(const ImuSamples& log, const DwellExtractionOpti
     w.start_s = log.t_s[w.begin] - log.t_s.front();
     w.dwell_s = static_cast<double>(w.end - w.begin) * log.dt_s;
     if (w.dwell_s < o.min_dwell_s) {
-      d.warnings.push_back(fmt::format(
-          "dwell {} at t = {:.6g} s holds {:.3g} s of static data, less than --min-dwell {:.3g} "
-          "s: dropped (the turns on both sides are joined through it)",
-          w.label, w.start_s, w.dwell_s, o.min_dwell_s));
-      ++dropped;
+      dropped_s[p] = w.dwell_s;
       continue;
     }
     w.gyro = robust_mean(log.gyro, w.begin, w.end, o.segments.reject_sigma);
     if (d.has_accel) w.accel = robust_mean(log.accel, w.begin, w.end, o.segments.reject_sigma);
     d.dwells.push_back(std::move(w));
-    run_of.push_back(r.run);
+    piece_of.push_back(p);
   }
+  const auto dropped = static_cast<std::size_t>(
+      std::count_if(dropped_s.begin(), dropped_s.end(), [](double s) { return s > 0.0; }));
   if (d.size() < o.min_dwells) {
     throw_input_error(
         log.source, 0,
@@ -207,13 +260,54 @@ ImuDwellData extract_imu_dwells(const ImuSamples& log, const DwellExtractionOpti
             o.min_dwells, std::max(o.min_dwell_s, o.segments.min_duration_s),
             log.labels ? ", by the position labels" : ", found by the static detector", max_gap));
   }
+  // Each turn starts in the last static part of its first dwell's run before the next kept
+  // dwell and ends in the first part of that dwell's run: a short piece split off at a gap has
+  // its dwell's attitude and anchors the turn, so that the gap stays outside it, unless its
+  // specific force shows a tilt from the kept piece (the unit moved during the gap).
+  std::vector<Turn> turns;
+  const auto anchors = [&](std::size_t kept, std::size_t piece, Turn& turn) {
+    if (!d.has_accel || kept == piece) return true;
+    const double tilt =
+        tilt_between(log, pieces[kept].segment, pieces[piece].segment, o.segments.reject_sigma);
+    if (tilt <= o.anchor_tilt_rad) return true;
+    turn.refused = fmt::format("; {} is tilted {:.3g}\" from {}, so it cannot stand in for it",
+                               pieces[piece].label, tilt / units::kArcsec, pieces[kept].label);
+    return false;
+  };
   for (int k = 0; k + 1 < d.size(); ++k) {
+    const std::size_t pa = piece_of[static_cast<std::size_t>(k)];
+    const std::size_t pb = piece_of[static_cast<std::size_t>(k + 1)];
+    Turn turn{d.dwells[static_cast<std::size_t>(k)].label,
+              d.dwells[static_cast<std::size_t>(k + 1)].label,
+              pa,
+              pb,
+              false,
+              {}};
+    if (pieces[pa].run != pieces[pb].run) {
+      while (turn.start + 1 < pb && pieces[turn.start + 1].run == pieces[pa].run) ++turn.start;
+      while (turn.end > pa + 1 && pieces[turn.end - 1].run == pieces[pb].run) --turn.end;
+      if (!anchors(pa, turn.start, turn)) turn.start = pa;
+      if (!anchors(pb, turn.end, turn)) turn.end = pb;
+    }
     std::string why;
-    if (auto t = cut_transition(log, d, k, o, why)) {
+    if (auto t = cut_transition(log, d, k, pieces[turn.start].segment, pieces[turn.end].segment, o,
+                                why)) {
       d.transitions.push_back(std::move(*t));
-    } else if (run_of[static_cast<std::size_t>(k)] != run_of[static_cast<std::size_t>(k + 1)]) {
+      turn.kept = true;
+    } else if (pieces[pa].run != pieces[pb].run) {
       d.transition_warnings.push_back(std::move(why));  // a split dwell is reported already
     }
+    turns.push_back(std::move(turn));
+  }
+  for (std::size_t p = 0; p < pieces.size(); ++p) {
+    if (!(dropped_s[p] > 0.0)) continue;
+    const bool before = !piece_of.empty() && piece_of.front() < p;
+    const bool after = !piece_of.empty() && piece_of.back() > p;
+    d.warnings.push_back(fmt::format(
+        "dwell {} at t = {:.6g} s holds {:.3g} s of static data, less than --min-dwell {:.3g} "
+        "s: dropped ({})",
+        pieces[p].label, log.t_s[pieces[p].segment.begin] - log.t_s.front(), dropped_s[p],
+        o.min_dwell_s, dropped_piece_role(pieces, p, turns, before, after)));
   }
   return d;
 }

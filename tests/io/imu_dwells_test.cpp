@@ -5,6 +5,7 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include "fogcal/core/error.hpp"
 #include "fogcal/io/imu_dwells.hpp"
@@ -100,7 +101,8 @@ TEST(ImuDwells, AShortDwellIsDroppedAndTheTurnsAroundItJoinThroughIt) {
   ASSERT_EQ(d.size(), 23);
   const std::vector<std::string> labels = labels_of(d);
   EXPECT_EQ(std::count(labels.begin(), labels.end(), "P10"), 0);
-  EXPECT_TRUE(any_has(d.warnings, {"dwell P10", "holds 15 s", "--min-dwell 30 s", "dropped"}))
+  EXPECT_TRUE(any_has(d.warnings, {"dwell P10", "holds 15 s", "--min-dwell 30 s", "dropped",
+                                   "the turn from dwell P09 to dwell P11 is integrated through"}))
       << joined(d.warnings);
   // One turn from P09 to P11, through P10's samples: longer than the dwell dropped.
   ASSERT_EQ(d.transitions.size(), 22u);
@@ -137,6 +139,81 @@ TEST(ImuDwells, AGapInsideADwellSplitsItIntoTwoUsablePieces) {
     EXPECT_TRUE(d.transition_warnings.empty()) << joined(d.transition_warnings);
     EXPECT_NO_THROW(d.check_consistent());
   }
+}
+
+TEST(ImuDwells, AShortPieceAfterAGapStillAnchorsTheNextTurn) {
+  // 1 s missing 40 s into P05 (70 s): P05.1 holds 40 s, P05.2 29 s and is dropped; the turn to
+  // P06 starts in P05.2 (P05's attitude), so the gap stays outside it and the turn is kept.
+  const Experiment& e = Experiment::get();
+  const std::size_t cut = e.schedule().dwell_start[4] + 40 * 20;
+  const ImuDwellData d = extract_imu_dwells(log_without(cut, cut + 20));
+  const ImuDwellData ref = extract_imu_dwells(log_without(0, 0));
+  ASSERT_EQ(d.size(), 24) << joined(d.warnings);
+  EXPECT_EQ(d.dwells[4].label, "P05.1");
+  EXPECT_EQ(d.dwells[5].label, "P06");
+  EXPECT_TRUE(any_has(d.warnings, {"dwell P05.2", "dropped",
+                                   "static start of the turn from "
+                                   "dwell P05.1 to dwell P06"}))
+      << joined(d.warnings);
+  EXPECT_FALSE(any_has(d.warnings, {"joined through it"})) << joined(d.warnings);
+  EXPECT_TRUE(d.transition_warnings.empty()) << joined(d.transition_warnings);
+  ASSERT_EQ(d.transitions.size(), 23u);
+  // The same samples as the gap-free turn P05 -> P06 (the gap removed rows before it).
+  EXPECT_EQ(d.transitions[4].from, 4);
+  EXPECT_EQ(d.transitions[4].gyro, ref.transitions[4].gyro);
+  EXPECT_NO_THROW(d.check_consistent());
+}
+
+TEST(ImuDwells, AShortPieceTiltedAfterTheGapDoesNotAnchorTheTurn) {
+  // The unit moved during the gap: P05.2's specific force tilted 0.01 rad from P05.1's.
+  const Experiment& e = Experiment::get();
+  const std::size_t cut = e.schedule().dwell_start[4] + 40 * 20;
+  ImuSamples log = log_without(cut, cut + 20);
+  const std::size_t end = e.schedule().dwell_start[4] + e.schedule().dwell_samples - 20;
+  const Eigen::Vector3d f = log.accel.row(static_cast<Eigen::Index>(cut)).transpose();
+  const Eigen::Vector3d axis = f.unitOrthogonal();  // about an axis off the specific force
+  const Eigen::Matrix3d tilt = Eigen::AngleAxisd(0.01, axis).toRotationMatrix();
+  for (std::size_t i = cut; i < end; ++i) {
+    const auto r = static_cast<Eigen::Index>(i);
+    log.accel.row(r) = (tilt * log.accel.row(r).transpose()).transpose();
+  }
+  const ImuDwellData d = extract_imu_dwells(log);
+  ASSERT_EQ(d.size(), 24) << joined(d.warnings);
+  EXPECT_EQ(d.transitions.size(), 22u);
+  EXPECT_TRUE(any_has(d.transition_warnings, {"the turn from dwell P05.1 to dwell P06"}))
+      << joined(d.transition_warnings);
+  EXPECT_TRUE(any_has(
+      d.warnings, {"dwell P05.2", "is dropped for a gap", "tilted 2.06e+03\"", "cannot stand in"}))
+      << joined(d.warnings);
+}
+
+TEST(ImuDwells, AShortPieceBeforeAGapStillEndsTheTurnBeforeIt) {
+  const Experiment& e = Experiment::get();
+  const std::size_t cut = e.schedule().dwell_start[4] + 29 * 20;  // P05.1 29 s, P05.2 40 s
+  const ImuDwellData d = extract_imu_dwells(log_without(cut, cut + 20));
+  const ImuDwellData ref = extract_imu_dwells(log_without(0, 0));
+  ASSERT_EQ(d.size(), 24) << joined(d.warnings);
+  EXPECT_EQ(d.dwells[4].label, "P05.2");
+  EXPECT_TRUE(any_has(d.warnings, {"dwell P05.1", "dropped",
+                                   "static end of the turn from "
+                                   "dwell P04 to dwell P05.2"}))
+      << joined(d.warnings);
+  EXPECT_TRUE(d.transition_warnings.empty()) << joined(d.transition_warnings);
+  ASSERT_EQ(d.transitions.size(), 23u);
+  EXPECT_EQ(d.transitions[3].gyro, ref.transitions[3].gyro);
+}
+
+TEST(ImuDwells, AShortLastDwellSaysNoTurnFollowsIt) {
+  ImuSamples log = log_without(0, 0);
+  const RotationSchedule& s = Experiment::get().schedule();
+  const std::size_t last = s.dwell_start[23] + 15 * 20;
+  for (std::size_t i = last; i < log.size(); ++i) (*log.labels)[i] = "transition";
+  const ImuDwellData d = extract_imu_dwells(log);
+  ASSERT_EQ(d.size(), 23);
+  EXPECT_TRUE(any_has(d.warnings, {"dwell P24", "dropped (the last dwell: no turn follows it)"}))
+      << joined(d.warnings);
+  EXPECT_FALSE(any_has(d.warnings, {"joined through it"})) << joined(d.warnings);
+  EXPECT_EQ(d.transitions.size(), 22u);
 }
 
 TEST(ImuDwells, AFewMissingRowsInADwellAreReportedButSplitOnlyAboveMaxGap) {

@@ -23,7 +23,11 @@
 /// Transition between consecutive kept dwells a -> b: the samples from `margin_samples` before
 /// the end of a's averaged part to `margin_samples` after the start of b's, i.e. it starts and
 /// ends inside the static parts so that no motion is lost (across a dropped short dwell it
-/// integrates through that dwell: still one rotation from a to b); plus the sample before it
+/// integrates through that dwell: still one rotation from a to b; a short piece split off a or b
+/// at a gap has that dwell's attitude, so the turn starts or ends in it instead, which keeps the
+/// gap out of the turn, when the piece's mean specific force is within `anchor_tilt_rad` of the
+/// dwell's (not moved in the gap); the drop warning says which turn it anchors); plus the sample
+/// before it
 /// (the coning term's history). Every time step inside it must be the nominal interval
 /// +-`step_tolerance`: a transition with a gap or a rate change would lose or mis-scale part of
 /// the rotation and is dropped, with a warning in `transition_warnings` (only the rotation
@@ -98,7 +102,10 @@ struct DwellExtractionOptions {
   double max_gap_s = 0.0;
   int margin_samples = 10;       ///< transition ends inside the static parts, samples
   double step_tolerance = 0.25;  ///< relative deviation of a time step inside a transition
-  void validate() const;         ///< OptionError naming the field
+  /// A short piece split off a dwell at a gap anchors the turn next to it in the dwell's place
+  /// only when its mean specific force is within this angle of the dwell's, rad (~21")
+  double anchor_tilt_rad = 1e-4;
+  void validate() const;  ///< OptionError naming the field
   /// max_gap_s, or its default for the sample interval dt_s.
   double max_gap_for(double dt_s) const { return max_gap_s > 0.0 ? max_gap_s : 5.0 * dt_s; }
 };
