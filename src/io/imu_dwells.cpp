@@ -58,31 +58,18 @@ std::vector<Piece> split_at_gaps(const ImuSamples& log, const std::vector<Run>& 
   std::vector<Piece> out;
   for (std::size_t r = 0; r < runs.size(); ++r) {
     const Run& run = runs[r];
-    std::vector<std::size_t> cuts;  // first sample after each gap
-    for (std::size_t i = run.segment.begin + 1; i < run.segment.end; ++i) {
-      if (log.t_s[i] - log.t_s[i - 1] > max_gap) cuts.push_back(i);
-    }
+    std::vector<std::size_t> cuts = gap_cuts(log.t_s, run.segment.begin, run.segment.end, max_gap);
     if (cuts.empty()) {
       out.push_back({run.segment, run.label, r});
       continue;
     }
-    std::string where;
+    warnings.push_back(describe_gap_split(log.t_s, run.label, run.segment.begin, cuts, max_gap));
     std::size_t begin = run.segment.begin;
     cuts.push_back(run.segment.end);
     for (std::size_t p = 0; p < cuts.size(); ++p) {
       out.push_back({{begin, cuts[p]}, fmt::format("{}.{}", run.label, p + 1), r});
-      if (p + 1 < cuts.size()) {
-        const std::size_t i = cuts[p];
-        where += fmt::format("{}{:.3g} s at t = {:.6g} s", where.empty() ? "" : ", ",
-                             log.t_s[i] - log.t_s[i - 1], log.t_s[i - 1] - log.t_s.front());
-      }
       begin = cuts[p];
     }
-    warnings.push_back(fmt::format(
-        "dwell {} (t = {:.6g} s) has {} gap(s) longer than --max-gap {:.3g} s ({}): split into "
-        "{}.1 .. {}.{}, each used on its own when long enough",
-        run.label, log.t_s[run.segment.begin] - log.t_s.front(), cuts.size() - 1, max_gap, where,
-        run.label, run.label, cuts.size()));
   }
   return out;
 }

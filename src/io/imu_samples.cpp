@@ -100,6 +100,29 @@ std::string describe_time_gaps(const std::vector<TimeGap>& gaps) {
       missing, gaps.size(), gaps.front().step_s, gaps.front().t_s, gaps.front().index + 1);
 }
 
+std::vector<std::size_t> gap_cuts(const std::vector<double>& t, std::size_t begin, std::size_t end,
+                                  double max_gap_s) {
+  std::vector<std::size_t> cuts;
+  for (std::size_t i = begin + 1; i < end; ++i) {
+    if (t[i] - t[i - 1] > max_gap_s) cuts.push_back(i);
+  }
+  return cuts;
+}
+
+std::string describe_gap_split(const std::vector<double>& t, const std::string& label,
+                               std::size_t first, const std::vector<std::size_t>& cuts,
+                               double max_gap_s) {
+  std::string where;
+  for (const std::size_t i : cuts) {
+    where += fmt::format("{}{:.3g} s at t = {:.6g} s", where.empty() ? "" : ", ", t[i] - t[i - 1],
+                         t[i - 1] - t.front());
+  }
+  return fmt::format(
+      "dwell {} (t = {:.6g} s) has {} gap(s) longer than --max-gap {:.3g} s ({}): split into "
+      "{}.1 .. {}.{}, each used on its own when long enough",
+      label, t[first] - t.front(), cuts.size(), max_gap_s, where, label, label, cuts.size() + 1);
+}
+
 ImuSamples imu_samples_from_log(SampleLog log, const ImuSamplesOptions& o) {
   check_samples_csv_units(o);
   ImuSamples s;

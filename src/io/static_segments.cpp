@@ -203,31 +203,36 @@ namespace {
 std::vector<std::pair<std::string, std::vector<std::size_t>>> split_position(
     const SampleLog& log, const std::string& label, const std::vector<std::size_t>& rows, double dt,
     double max_gap, double min_duration_s, std::vector<std::string>& warnings) {
-  std::vector<std::vector<std::size_t>> pieces(1);
-  std::string where;
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    if (i > 0 && rows[i] == rows[i - 1] + 1 && log.t_s[rows[i]] - log.t_s[rows[i - 1]] > max_gap) {
-      where += fmt::format("{}{:.3g} s at t = {:.6g} s", where.empty() ? "" : ", ",
-                           log.t_s[rows[i]] - log.t_s[rows[i - 1]],
-                           log.t_s[rows[i - 1]] - log.t_s.front());
-      pieces.emplace_back();
-    }
-    pieces.back().push_back(rows[i]);
+  std::vector<std::size_t> cuts;  // over each stretch of adjacent rows
+  for (std::size_t s = 0, e = 1; s < rows.size(); s = e++) {
+    while (e < rows.size() && rows[e] == rows[e - 1] + 1) ++e;
+    const std::vector<std::size_t> c = gap_cuts(log.t_s, rows[s], rows[e - 1] + 1, max_gap);
+    cuts.insert(cuts.end(), c.begin(), c.end());
   }
   std::vector<std::pair<std::string, std::vector<std::size_t>>> out;
-  if (pieces.size() == 1) {
-    out.emplace_back(label, std::move(pieces.front()));
+  if (cuts.empty()) {
+    out.emplace_back(label, rows);
     return out;
   }
-  warnings.push_back(
-      fmt::format("position {} has {} gap(s) longer than {:.3g} s ({}): split into {}.1 .. {}.{}",
-                  label, pieces.size() - 1, max_gap, where, label, label, pieces.size()));
+  warnings.push_back(describe_gap_split(log.t_s, label, rows.front(), cuts, max_gap));
+  std::vector<std::vector<std::size_t>> pieces(1);
+  std::size_t next = 0;
+  for (const std::size_t row : rows) {
+    if (next < cuts.size() && row == cuts[next]) {
+      pieces.emplace_back();
+      ++next;
+    }
+    pieces.back().push_back(row);
+  }
   for (std::size_t p = 0; p < pieces.size(); ++p) {
     std::string name = fmt::format("{}.{}", label, p + 1);
     const double length = static_cast<double>(pieces[p].size()) * dt;
     if (length < min_duration_s) {
-      warnings.push_back(fmt::format("position {} holds {:.3g} s, less than {:.3g} s: dropped",
-                                     name, length, min_duration_s));
+      warnings.push_back(
+          fmt::format("dwell {} at t = {:.6g} s holds {:.3g} s, less than the {:.3g} s a static "
+                      "position needs: "
+                      "dropped",
+                      name, log.t_s[pieces[p].front()] - log.t_s.front(), length, min_duration_s));
       continue;
     }
     out.emplace_back(std::move(name), std::move(pieces[p]));
@@ -241,7 +246,7 @@ StaticPositions positions_from_samples(const SampleLog& log, const StaticSegment
   o.validate();
   if (log.size() < 2) throw_input_error(log.source, 0, "fewer than 2 samples");
   const double dt = median_sample_interval(log.t_s);
-  const double max_gap = o.max_gap_s > 0.0 ? o.max_gap_s : 5.0 * dt;
+  const double max_gap = max_gap_or_default(o.max_gap_s, dt);
   StaticPositions p;
   if (std::string gaps = describe_time_gaps(find_time_gaps(log.t_s, dt)); !gaps.empty()) {
     p.warnings.push_back(std::move(gaps));

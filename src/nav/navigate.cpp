@@ -10,6 +10,7 @@
 #include "fogcal/core/error.hpp"
 #include "fogcal/geo/units.hpp"
 #include "fogcal/io/imu_csv.hpp"
+#include "fogcal/io/imu_samples.hpp"
 #include "fogcal/model/fog_model.hpp"
 
 namespace fogcal::nav {
@@ -225,7 +226,7 @@ class GapWatch {
   GapWatch(const ImuHeader& h, const NavigateOptions& o)
       : source_(h.source),
         dt_(h.dt_s),
-        max_(o.max_gap_s > 0.0 ? o.max_gap_s : 5.0 * h.dt_s),
+        max_(max_gap_or_default(o.max_gap_s, h.dt_s)),
         bridge_(o.on_gap == OnGap::bridge) {}
 
   // Steps of t[from..] after the stamp `prev`.

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "fogcal/io/imu_dwells.hpp"
 #include "fogcal/io/static_segments.hpp"
 #include "fogcal/sim/static_simulator.hpp"
 
@@ -54,7 +55,7 @@ TEST(PositionsFromSamples, AGapSplitsAPositionIntoTwo) {
     EXPECT_EQ(p.labels[4], name + ".1");
     EXPECT_EQ(p.labels[5], name + ".2");
     EXPECT_GT(p.start_s[5], p.start_s[4] + p.dwell_s[4]);
-    EXPECT_TRUE(has(p.warnings, "position " + name + " has 1 gap(s)", "split into"));
+    EXPECT_TRUE(has(p.warnings, "dwell " + name + " (t = ", "split into"));
     EXPECT_TRUE(has(p.warnings, "misses 20 row(s) in 1 gap(s)"));
     EXPECT_NO_THROW(p.check_consistent("static.csv"));
   }
@@ -64,13 +65,40 @@ TEST(PositionsFromSamples, AGapSplitsAPositionIntoTwo) {
   EXPECT_TRUE(whole.warnings.empty());
 }
 
+TEST(PositionsFromSamples, SplitsAtGapsExactlyAsTheDwellCutterDoes) {
+  // One splitting for the static commands and calibrate: same pieces, same warning, same
+  // default --max-gap (5 sample intervals: a 0.3 s step at 20 Hz splits, 0.2 s does not).
+  for (const std::size_t missing : {5u, 3u}) {
+    const std::size_t mid = 4 * kDwell + kDwell / 2;
+    const SampleLog log = samples_without(mid, mid + missing);
+    const StaticPositions p = positions_from_samples(log, {});
+    DwellExtractionOptions o;
+    o.min_dwell_s = 10.0;
+    const ImuDwellData d = extract_imu_dwells(imu_samples_from_log(log, {}), o);
+    ASSERT_EQ(p.size(), missing == 5 ? 25 : 24);
+    ASSERT_EQ(d.size(), p.size());
+    for (int k = 0; k < d.size(); ++k)
+      EXPECT_EQ(d.dwells[static_cast<std::size_t>(k)].label, p.labels[static_cast<std::size_t>(k)]);
+    const auto split = [](const std::vector<std::string>& w) {
+      for (const std::string& s : w) {
+        if (s.find("split into") != std::string::npos) return s;
+      }
+      return std::string();
+    };
+    EXPECT_EQ(split(p.warnings), split(d.warnings));
+    EXPECT_EQ(split(p.warnings).empty(), missing == 3) << split(p.warnings);
+  }
+  EXPECT_DOUBLE_EQ(max_gap_or_default(0.0, 0.05), kDefaultMaxGapIntervals * 0.05);
+  EXPECT_DOUBLE_EQ(max_gap_or_default(2.0, 0.05), 2.0);
+}
+
 TEST(PositionsFromSamples, APieceTooShortIsDroppedAndALabelComingBackIsNoGap) {
   // 5 s of P05 left after the gap: below the 10 s minimum.
   const std::size_t cut = 5 * kDwell - 5 * 20 - 40;
   const StaticPositions p = positions_from_samples(samples_without(cut, cut + 40), {});
   ASSERT_EQ(p.size(), 24);
   EXPECT_EQ(p.labels[4], "P05.1");
-  EXPECT_TRUE(has(p.warnings, "position P05.2 holds 5 s", "dropped"));
+  EXPECT_TRUE(has(p.warnings, "dwell P05.2 at t = ", "dropped"));
   // Rows labelled P01 again at the end: the same position revisited, averaged with the first.
   SampleLog back = samples_without(0, 0);
   for (std::size_t i = back.size() - 100; i < back.size(); ++i) (*back.position)[i] = "P01";

@@ -107,7 +107,7 @@ struct DwellExtractionOptions {
   double anchor_tilt_rad = 1e-4;
   void validate() const;  ///< OptionError naming the field
   /// max_gap_s, or its default for the sample interval dt_s.
-  double max_gap_for(double dt_s) const { return max_gap_s > 0.0 ? max_gap_s : 5.0 * dt_s; }
+  double max_gap_for(double dt_s) const { return max_gap_or_default(max_gap_s, dt_s); }
 };
 
 /// Cuts a log into dwells and transitions (see the file comment).

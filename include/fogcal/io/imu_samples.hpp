@@ -87,6 +87,23 @@ std::vector<TimeGap> find_time_gaps(const std::vector<double>& t_s, double dt_s)
 /// empty when there are none.
 std::string describe_time_gaps(const std::vector<TimeGap>& gaps);
 
+/// The default of every --max-gap: a time step longer than this many nominal sample intervals
+/// splits a dwell (static commands) or stops navigation.
+inline constexpr double kDefaultMaxGapIntervals = 5.0;
+/// max_gap_s when set (> 0), else kDefaultMaxGapIntervals sample intervals dt_s.
+inline double max_gap_or_default(double max_gap_s, double dt_s) {
+  return max_gap_s > 0.0 ? max_gap_s : kDefaultMaxGapIntervals * dt_s;
+}
+/// Where the rows [begin, end) of t_s split at time steps longer than max_gap_s: the row after
+/// each such step, in order (empty: no split).
+std::vector<std::size_t> gap_cuts(const std::vector<double>& t_s, std::size_t begin,
+                                  std::size_t end, double max_gap_s);
+/// The warning for the dwell `label`, whose first row is `first`, split at `cuts` (gap_cuts)
+/// into label.1 .. label.n: its start, each gap's length and time, the pieces.
+std::string describe_gap_split(const std::vector<double>& t_s, const std::string& label,
+                               std::size_t first, const std::vector<std::size_t>& cuts,
+                               double max_gap_s);
+
 /// A samples CSV log in the units `options` declare (taken by value: its arrays are moved).
 ImuSamples imu_samples_from_log(SampleLog log, const ImuSamplesOptions& options);
 /// An IMU log in the units its header states.
