@@ -36,6 +36,7 @@ void run(CalibrateArgs& a, const CLI::App& sub) {
   declare_outputs({a.json, a.out, a.table}, {}, a.force);
   a.o.sources = calib::SourceSet::parse(a.sources, "--sources");
   a.o.input = a.input.imu_samples();
+  a.o.dwells.max_gap_s = a.input.max_gap_s;
   if (!std::isnan(a.lat_deg)) {
     require_in_range("--lat", a.lat_deg, -90.0, 90.0);
     require_in_range("--height", a.height_m, -1e4, 1e5);
@@ -97,10 +98,7 @@ void register_calibrate(CLI::App& app) {
   sub->add_option("--min-dwell", a->o.dwells.min_dwell_s,
                   "Shortest dwell averaged, s (shorter ones are dropped, with a warning)")
       ->capture_default_str();
-  sub->add_option("--max-gap", a->o.dwells.max_gap_s,
-                  "Longest time step inside a dwell, s; a longer one splits the dwell (default "
-                  "0: 5 sample intervals)")
-      ->capture_default_str();
+  a->input.add_max_gap(*sub);
   add_enum(*sub, "--weights", a->o.solve.lm.weighting, calib::kWeightingNames,
            "Full covariance (generalised least squares), variances only, or none");
   sub->add_flag("--hold-quadratic", a->hold_quadratic,

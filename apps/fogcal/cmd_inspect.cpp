@@ -33,6 +33,7 @@ void run(InspectArgs& a) {
   if (!a.coefficients.empty()) c = read_coefficients(a.coefficients);
   const report::InspectReport r = report::inspect_report(data.positions, a.file, c, a.coefficients);
   fmt::print("{}", r.text);
+  print_warnings(data.positions.warnings);
   if (!a.json.empty()) {
     write_text_file(a.json, r.json.dump(2) + "\n", a.force);
     fmt::print("wrote {}\n", a.json);
@@ -53,6 +54,7 @@ void register_inspect(CLI::App& app) {
   sub->add_option("--coefficients", args->coefficients, "Coefficients JSON to compensate with")
       ->check(CLI::ExistingFile);
   args->input.add(*sub);
+  args->input.add_max_gap(*sub);
   sub->add_option("--json", args->json, "Write the summary as JSON");
   sub->add_flag("--force", args->force, "Overwrite an existing output");
   sub->callback([args] { run(*args); });

@@ -2,6 +2,8 @@
 
 #include <string>
 
+#include <fmt/format.h>
+
 #include "cli_options.hpp"
 
 namespace fogcal::cli {
@@ -50,7 +52,16 @@ ImuSamplesOptions InputFlags::imu_samples() const {
   return o;
 }
 
+void InputFlags::add_max_gap(CLI::App& app) {
+  app.add_option("--max-gap", max_gap_s,
+                 fmt::format("Longest time step inside a dwell, s; a longer one splits the dwell "
+                             "(default 0: {:g} sample intervals)",
+                             kDefaultMaxGapIntervals))
+      ->capture_default_str();
+}
+
 void InputFlags::apply(StaticDataOptions& o) const {
+  o.segments.max_gap_s = max_gap_s;
   o.format = format;
   o.unit = gyro_unit;
   o.accel_unit = accel_unit;

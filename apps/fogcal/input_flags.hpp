@@ -19,6 +19,11 @@ struct InputFlags {
   AccelUnit accel_unit = AccelUnit::mps2;
   bool increments = false;
   DelimitedCsvOptions csv;  ///< the layout flags (its unit fields are set by delimited())
+  double max_gap_s = 0.0;   ///< --max-gap of the static commands; 0: the io default
+
+  /// Registers --max-gap (a longer time step splits a dwell) for the commands that cut a log
+  /// into dwells (calibrate, recalibrate, inspect); navigate's own --max-gap differs.
+  void add_max_gap(CLI::App& app);
 
   /// Registers --format, --columns, --delimiter, --skip-rows, --time-unit, --rate,
   /// --gyro-unit, --accel-unit, --increments.

@@ -84,7 +84,8 @@ TEST(CliRecalibrate, AGapInASamplesCsvSplitsThePositionWithAWarning) {
   ASSERT_EQ(run_cli("recalibrate " + csv.string() + " --json " + j0.string()).exit_code, 0);
   const auto r = run_cli("recalibrate " + gap.string() + " --json " + j1.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("warning: position P05 has 1 gap(s)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("warning: dwell P05 (t = "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("longer than --max-gap 0.25 s"), std::string::npos) << r.output;
   const nlohmann::json a = read_json(j0), b = read_json(j1);
   EXPECT_EQ(b["positions"], 25);
   EXPECT_NE(b["warnings"].dump().find("misses 400 row(s) in 1 gap(s)"), std::string::npos)
@@ -95,6 +96,45 @@ TEST(CliRecalibrate, AGapInASamplesCsvSplitsThePositionWithAWarning) {
               1.5 * sd.get<double>())
         << k;
   }
+}
+
+TEST(CliRecalibrate, MaxGapDecidesWhetherAGapSplitsAndInspectSaysSo) {
+  // 1 s of rows missing in P05: split at the default --max-gap (0.25 s), whole with --max-gap 2;
+  // recalibrate and inspect agree, and inspect says so on stderr.
+  const auto d = cli_scratch("recal_maxgap");
+  const auto csv = d / "samples.csv", gap = d / "gapdwell.csv";
+  ASSERT_EQ(run_cli("simulate static --samples --dwell 60 --rate 20 --seed 6 --out " + csv.string())
+                .exit_code,
+            0);
+  std::ifstream in(csv);
+  std::vector<std::string> lines;
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  const std::size_t mid = 1 + 4 * 1200 + 600;
+  std::ofstream out(gap);
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    if (i < mid || i >= mid + 20) out << lines[i] << '\n';
+  }
+  out.close();
+  const auto j1 = d / "split.json", j2 = d / "whole.json";
+  const auto split = run_cli("recalibrate " + gap.string() + " --json " + j1.string());
+  ASSERT_EQ(split.exit_code, 0) << split.output;
+  EXPECT_EQ(read_json(j1)["positions"], 25);
+  const auto whole = run_cli("recalibrate " + gap.string() + " --max-gap 2 --json " + j2.string());
+  ASSERT_EQ(whole.exit_code, 0) << whole.output;
+  const nlohmann::json w = read_json(j2);
+  EXPECT_EQ(w["positions"], 24);
+  EXPECT_EQ(w["warnings"].dump().find("split into"), std::string::npos) << w["warnings"].dump();
+  EXPECT_NE(w["warnings"].dump().find("misses 20 row(s)"), std::string::npos)
+      << w["warnings"].dump();
+  const auto inspect = run_cli("inspect " + gap.string());
+  ASSERT_EQ(inspect.exit_code, 0) << inspect.output;
+  EXPECT_NE(inspect.output.find("P05.2"), std::string::npos) << inspect.output;
+  EXPECT_NE(inspect.output.find("warning: dwell P05 (t = "), std::string::npos) << inspect.output;
+  EXPECT_NE(inspect.output.find("warning: the log misses 20 row(s)"), std::string::npos)
+      << inspect.output;
+  const auto inspect_whole = run_cli("inspect " + gap.string() + " --max-gap 2");
+  ASSERT_EQ(inspect_whole.exit_code, 0) << inspect_whole.output;
+  EXPECT_EQ(inspect_whole.output.find("P05.2"), std::string::npos) << inspect_whole.output;
 }
 
 TEST(CliRecalibrate, AnyDeclaredUnit) {
