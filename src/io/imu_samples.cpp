@@ -138,7 +138,7 @@ ImuSamples imu_samples_from_log(SampleLog log, const ImuSamplesOptions& o) {
   h.accel_unit = o.accel_unit;
   h.dt_s = s.dt_s;
   s.gyro_unit = o.gyro_unit == GyroUnit::counts ? GyroUnit::counts : GyroUnit::dph;
-  const double per_sample = o.increments ? 1.0 / s.dt_s : 1.0;
+  const double per_sample = samples_rate_factor(o.increments, s.dt_s);
   s.gyro = std::move(log.N);
   s.gyro *= per_sample * gyro_factor(h, s.dt_s);
   if (log.accel) {

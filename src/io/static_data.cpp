@@ -8,6 +8,7 @@
 #include "fogcal/core/error.hpp"
 #include "fogcal/geo/units.hpp"
 #include "fogcal/io/imu_reader.hpp"
+#include "fogcal/io/imu_samples.hpp"
 #include "fogcal/io/positions_csv.hpp"
 #include "fogcal/io/samples_csv.hpp"
 #include "io/detail/line_scanner.hpp"
@@ -75,13 +76,7 @@ StaticData load_static_data(const std::filesystem::path& path, const StaticDataO
       break;
     case LogContent::samples: {
       SampleLog s = read_samples_csv(path);
-      if (o.increments) {
-        // Increment over each sample interval -> rate.
-        for (std::size_t k = 0; k < s.size(); ++k) {
-          const double T = k > 0 ? s.t_s[k] - s.t_s[k - 1] : s.t_s[1] - s.t_s[0];
-          s.N.row(static_cast<Eigen::Index>(k)) /= T;
-        }
-      }
+      if (o.increments) s.N *= samples_rate_factor(true, nominal_interval(s.t_s, s.source));
       d.positions = positions_from_samples(s, o.segments);
       break;
     }

@@ -1,8 +1,11 @@
 #include <random>
 
+#include <fmt/format.h>
+
 #include <gtest/gtest.h>
 
 #include "fogcal/core/error.hpp"
+#include "fogcal/io/imu_samples.hpp"
 #include "fogcal/io/samples_csv.hpp"
 #include "fogcal/io/static_data.hpp"
 #include "fogcal/io/static_segments.hpp"
@@ -104,6 +107,49 @@ TEST(StaticData, SamplesCsvBecomesPositions) {
   EXPECT_EQ(p.size(), 24);
   EXPECT_EQ(p.labels[3], "P04");
   EXPECT_NEAR(p.dwell_s[0], 20.0, 1e-6);
+}
+
+TEST(StaticData, IncrementsAfterAGapAreOverTheNominalInterval) {
+  // 9 positions of 20 s at 10 Hz, each gyro row the increment over one interval of a noisy rate
+  // (uniform +-250 counts/s: the robust mean keeps every row); 1 row missing in P05 (a 0.2 s
+  // step, below --max-gap: not split). The row after the gap still holds one interval's
+  // increment: each mean is the mean of the rates, as load_imu_samples reads them too.
+  SampleLog log;
+  log.position.emplace();
+  const double dt = 0.1;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> noise(-250.0, 250.0);
+  std::vector<Eigen::RowVector3d> rates;
+  std::vector<Eigen::Vector3d> mean(9, Eigen::Vector3d::Zero());
+  std::vector<int> count(9, 0);
+  for (int k = 0; k < 9; ++k) {
+    for (int i = 0; i < 200; ++i) {
+      const Eigen::RowVector3d r(1000.0 + 10.0 * k + noise(rng), 20.0, 30.0);
+      if (k == 4 && i == 100) continue;
+      log.t_s.push_back((k * 200 + i) * dt);
+      rates.push_back(r);
+      mean[static_cast<std::size_t>(k)] += r.transpose();
+      ++count[static_cast<std::size_t>(k)];
+      log.position->push_back(fmt::format("P{:02d}", k + 1));
+    }
+  }
+  log.N.resize(static_cast<Eigen::Index>(rates.size()), 3);
+  for (std::size_t r = 0; r < rates.size(); ++r)
+    log.N.row(static_cast<Eigen::Index>(r)) = dt * rates[r];
+  const auto path = testing::scratch_dir("io") / "increments_gap.csv";
+  write_samples_csv(path, log, true);
+  StaticDataOptions o;
+  o.increments = true;
+  const StaticPositions p = load_static_data(path, o).positions;
+  ASSERT_EQ(p.size(), 9);
+  for (std::size_t k = 0; k < 9; ++k) {
+    const double want = mean[k][0] / count[k];
+    EXPECT_NEAR(p.N(static_cast<Eigen::Index>(k), 0), want, 1e-3) << p.labels[k];
+  }
+  ImuSamplesOptions io;
+  io.increments = true;
+  const ImuSamples s = load_imu_samples(path, io);
+  EXPECT_NEAR(s.gyro(4 * 200 + 100, 0), rates[4 * 200 + 100][0], 1e-3);
 }
 
 }  // namespace

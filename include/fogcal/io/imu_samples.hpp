@@ -87,6 +87,13 @@ std::vector<TimeGap> find_time_gaps(const std::vector<double>& t_s, double dt_s)
 /// empty when there are none.
 std::string describe_time_gaps(const std::vector<TimeGap>& gaps);
 
+/// The factor that turns a samples CSV's gyro column into rates: 1 / dt_s (the nominal interval)
+/// for increments, each over one nominal interval, the row after a gap too (dividing by the
+/// actual time step would shrink that row); 1 for rates.
+inline double samples_rate_factor(bool increments, double dt_s) {
+  return increments ? 1.0 / dt_s : 1.0;
+}
+
 /// The default of every --max-gap: a time step longer than this many nominal sample intervals
 /// splits a dwell (static commands) or stops navigation.
 inline constexpr double kDefaultMaxGapIntervals = 5.0;
