@@ -15,6 +15,7 @@ InspectReport inspect_report(const StaticPositions& p, const std::string& file,
   j["file"] = file;
   j["positions"] = p.size();
   j["quadric_rank"] = p.quadric_rank();
+  j["warnings"] = p.warnings;  // gaps, splits and drops of a samples log
   std::string& t = out.text;
   t = fmt::format("{}: {} static positions (quadric rank {} of 9 needed)\n", file, p.size(),
                   p.quadric_rank());

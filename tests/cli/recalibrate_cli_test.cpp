@@ -126,12 +126,14 @@ TEST(CliRecalibrate, MaxGapDecidesWhetherAGapSplitsAndInspectSaysSo) {
   EXPECT_EQ(w["warnings"].dump().find("split into"), std::string::npos) << w["warnings"].dump();
   EXPECT_NE(w["warnings"].dump().find("misses 20 row(s)"), std::string::npos)
       << w["warnings"].dump();
-  const auto inspect = run_cli("inspect " + gap.string());
+  const auto ij = d / "inspect.json";
+  const auto inspect = run_cli("inspect " + gap.string() + " --json " + ij.string());
   ASSERT_EQ(inspect.exit_code, 0) << inspect.output;
   EXPECT_NE(inspect.output.find("P05.2"), std::string::npos) << inspect.output;
   EXPECT_NE(inspect.output.find("warning: dwell P05 (t = "), std::string::npos) << inspect.output;
   EXPECT_NE(inspect.output.find("warning: the log misses 20 row(s)"), std::string::npos)
       << inspect.output;
+  EXPECT_NE(read_json(ij)["warnings"].dump().find("split into P05.1 .. P05.2"), std::string::npos);
   const auto inspect_whole = run_cli("inspect " + gap.string() + " --max-gap 2");
   ASSERT_EQ(inspect_whole.exit_code, 0) << inspect_whole.output;
   EXPECT_EQ(inspect_whole.output.find("P05.2"), std::string::npos) << inspect_whole.output;
