@@ -84,6 +84,10 @@ void register_calibrate(CLI::App& app) {
   sub->add_option("--horizon-h", a->o.horizon_h,
                   "Hours after the experiment at which the gyro bias' wander is predicted")
       ->capture_default_str();
+  sub->add_option("--temp-span-warn", a->o.temp_span_warn_c,
+                  "Warn when the dwells' mean temperatures (a temp column) span more than this, "
+                  "deg C: the coefficients are then a mixture over that range")
+      ->capture_default_str();
   sub->add_flag("--partial", a->o.partial,
                 "When the log cannot determine every coefficient the sources must: estimate what "
                 "it determines and hold the rest at the preset (a warning), instead of refusing");

@@ -127,6 +127,26 @@ void explain_held(const SourceSetAnalysis& a, bool has_accel, std::vector<std::s
   }
 }
 
+// The span of the dwells' mean temperatures (when every dwell has one), and the warning when it
+// exceeds `span_warn_c`: the model has no temperature terms.
+void report_temperatures(double span_warn_c, ImuCalibrationReport& r) {
+  if (r.dwells.empty()) return;
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const DwellDiagnostics& d : r.dwells) {
+    if (!d.temp_c) return;
+    lo = std::min(lo, *d.temp_c);
+    hi = std::max(hi, *d.temp_c);
+  }
+  r.temp_range_c = std::make_pair(lo, hi);
+  if (hi - lo > span_warn_c) {
+    r.warnings.push_back(fmt::format(
+        "the dwells span {:.3g} °C ({:.4g} .. {:.4g} °C, more than --temp-span-warn {:g} °C): the "
+        "coefficients are a mixture over that range (fogcal does not model temperature terms "
+        "yet)",
+        hi - lo, lo, hi, span_warn_c));
+  }
+}
+
 void check_units(const ImuDwellData& d, const ImuCoefficients& p, double gravity, double tol) {
   double gyro = 0.0, accel = 0.0;
   for (const ImuDwell& w : d.dwells) {
@@ -232,6 +252,7 @@ void ImuCalibrationOptions::validate() const {
   require_in_range("units_tolerance", units_tolerance, 1e-3, 0.9);
   if (gravity_mps2) require_in_range("gravity", *gravity_mps2, 9.7, 9.9);
   require_in_range("horizon_h", horizon_h, 1e-3, 1e5);
+  require_in_range("temp_span_warn", temp_span_warn_c, 0.0, 1e3);
 }
 
 ImuCoefficients default_imu_preset(const ImuDwellData& d) {
@@ -459,6 +480,7 @@ ImuCalibrationReport calibrate_imu(const ImuDwellData& data, const ImuCalibratio
     d.start_s = w.start_s;
     d.dwell_s = w.dwell_s;
     d.norm_dph = res[rows_accel + k];
+    d.temp_c = w.temp_c;
     if (data.has_accel) {
       d.up = compensate_accel(r.solution.accel, w.accel).normalized();
       d.accel_norm_ug = res[k] / units::kMicroG;
@@ -499,6 +521,7 @@ ImuCalibrationReport calibrate_imu(const ImuDwellData& data, const ImuCalibratio
     }
     r.transitions.push_back(d);
   }
+  report_temperatures(o.temp_span_warn_c, r);
 
   // The answer's checks.
   r.termination = Termination::converged;
@@ -639,6 +662,7 @@ nlohmann::ordered_json ImuCalibrationReport::to_json() const {
                                 {"start_s", d.start_s},
                                 {"dwell_s", d.dwell_s},
                                 {"norm_residual_dph", d.norm_dph}};
+    o["temp_c"] = d.temp_c ? nlohmann::ordered_json(*d.temp_c) : nlohmann::ordered_json(nullptr);
     if (has_accel) {
       o["up"] = {d.up[0], d.up[1], d.up[2]};
       o["accel_norm_residual_ug"] = d.accel_norm_ug;
@@ -648,6 +672,9 @@ nlohmann::ordered_json ImuCalibrationReport::to_json() const {
     dj.push_back(o);
   }
   j["dwells"] = dj;
+  j["temp_range_c"] = temp_range_c
+                          ? nlohmann::ordered_json{temp_range_c->first, temp_range_c->second}
+                          : nlohmann::ordered_json(nullptr);
   nlohmann::ordered_json tj = nlohmann::ordered_json::array();
   for (const TransitionDiagnostics& t : transitions) {
     tj.push_back({{"from", t.from},
@@ -786,6 +813,11 @@ std::string ImuCalibrationReport::brief_report() const {
                                    : "held: " + names_of(observability.held()));
   s += fmt::format("{}; {:.3f} s\n", solution.summary(), wall_s);
   s += fmt::format("termination: {}\n", enum_name(kTerminationNames, termination));
+  if (temp_range_c) {
+    s += fmt::format("temperature: {:.1f} .. {:.1f} °C over the dwells (span {:.2g} °C)\n",
+                     temp_range_c->first, temp_range_c->second,
+                     temp_range_c->second - temp_range_c->first);
+  }
   for (const auto& note : notes) s += "note: " + note + "\n";
   return s;
 }

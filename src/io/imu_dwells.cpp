@@ -193,6 +193,11 @@ ImuDwellData extract_imu_dwells(const ImuSamples& log, const DwellExtractionOpti
     }
     w.gyro = robust_mean(log.gyro, w.begin, w.end, o.segments.reject_sigma);
     if (d.has_accel) w.accel = robust_mean(log.accel, w.begin, w.end, o.segments.reject_sigma);
+    if (log.temp_c && log.temp_c->size() == log.size()) {
+      double sum = 0.0;
+      for (std::size_t i = w.begin; i < w.end; ++i) sum += (*log.temp_c)[i];
+      w.temp_c = sum / static_cast<double>(w.end - w.begin);
+    }
     d.dwells.push_back(std::move(w));
     run_of.push_back(r.run);
   }

@@ -158,6 +158,7 @@ ImuSamples load_imu_samples(const std::filesystem::path& path, const ImuSamplesO
         DelimitedLog d = read_delimited_csv(path, o.delimited());
         s = imu_samples_from_log(d.log);
         s.labels = std::move(d.labels);
+        s.temp_c = std::move(d.temp_c);
       } else {
         s = imu_samples_from_log(read_imu_log(path, format));
       }

@@ -133,6 +133,56 @@ TEST(CsvLayoutsCli, VendorHeaderReorderedWithExtraColumnsIsDetected) {
   EXPECT_EQ(i0["positions"], i1["positions"]);
 }
 
+TEST(CsvLayoutsCli, TemperaturePerDwellAndItsSpanReported) {
+  const Experiment& e = Experiment::get();
+  // The temperature rises 1 deg C per 300 s (some 3.5 deg C over the experiment).
+  const fs::path warm =
+      e.write("temp.csv", "t,gx,gy,gz,ax,ay,az,temp,position\n", [](const Row& r) {
+        return fmt::format("{},{},{},{},{},{},{},{},{}", r[0], r[1], r[2], r[3], r[4], r[5], r[6],
+                           g17(20.0 + std::stod(r[0]) / 300.0), r[7]);
+      });
+  const nlohmann::json canonical = run_json("calibrate", e.canonical, kLat);
+  const nlohmann::json j = run_json("calibrate", warm, kLat);
+  expect_same_calibration(canonical, j, "temperature");  // temperature does not enter the model
+  ASSERT_FALSE(j.empty());
+  double lo = 1e9, hi = -1e9, previous = -1e9;
+  for (const auto& d : j["dwells"]) {
+    ASSERT_TRUE(d["temp_c"].is_number()) << d.dump();
+    const double t = d["temp_c"].get<double>();
+    // The mean over the dwell: the value at its middle, within the rounding of the ramp.
+    const double mid_s = d["start_s"].get<double>() + 0.5 * d["dwell_s"].get<double>();
+    EXPECT_NEAR(t, 20.0 + mid_s / 300.0, 0.01) << d.dump();
+    EXPECT_GT(t, previous);
+    previous = t;
+    lo = std::min(lo, t);
+    hi = std::max(hi, t);
+  }
+  ASSERT_TRUE(j["temp_range_c"].is_array());
+  EXPECT_DOUBLE_EQ(j["temp_range_c"][0].get<double>(), lo);
+  EXPECT_DOUBLE_EQ(j["temp_range_c"][1].get<double>(), hi);
+  ASSERT_GT(hi - lo, 2.0);
+  const std::string span = fmt::format("the dwells span {:.3g} °C", hi - lo);
+  EXPECT_NE(j["warnings"].dump().find("fogcal does not model temperature terms"), std::string::npos)
+      << j["warnings"].dump();
+  const CliRun text = run_cli("calibrate " + warm.string() + " " + kLat);
+  EXPECT_EQ(text.exit_code, 0) << text.output;
+  EXPECT_NE(
+      text.output.find(fmt::format("temperature: {:.1f} .. {:.1f} °C over the dwells", lo, hi)),
+      std::string::npos)
+      << text.output;
+  EXPECT_NE(text.output.find(span), std::string::npos) << text.output;
+  // A wider threshold: no warning; --strict then exits 0 with the span above 2 deg C.
+  const CliRun wide =
+      run_cli("calibrate " + warm.string() + " " + kLat + " --temp-span-warn 10 --strict");
+  EXPECT_EQ(wide.exit_code, 0) << wide.output;
+  EXPECT_EQ(wide.output.find("the dwells span"), std::string::npos) << wide.output;
+  const CliRun strict = run_cli("calibrate " + warm.string() + " " + kLat + " --strict");
+  EXPECT_EQ(strict.exit_code, 3) << strict.output;
+  // Without a temperature column: null per dwell, no line.
+  EXPECT_TRUE(canonical["dwells"][0]["temp_c"].is_null());
+  EXPECT_TRUE(canonical["temp_range_c"].is_null());
+}
+
 TEST(CsvLayoutsCli, SemicolonHeaderlessWithAColumnMap) {
   const Experiment& e = Experiment::get();
   const fs::path semi =

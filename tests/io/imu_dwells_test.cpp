@@ -87,6 +87,22 @@ TEST(ImuDwells, AGapFreeLogHasEveryDwellAndTurnAndNoWarning) {
   EXPECT_TRUE(d.transition_warnings.empty()) << joined(d.transition_warnings);
 }
 
+TEST(ImuDwells, EachDwellCarriesItsMeanTemperature) {
+  ImuSamples log = log_without(0, 0);
+  EXPECT_FALSE(extract_imu_dwells(log).dwells[0].temp_c.has_value());
+  // A ramp of 1 mK per sample: the mean over [begin, end) is the value at (begin + end - 1) / 2.
+  log.temp_c.emplace();
+  for (std::size_t i = 0; i < log.size(); ++i) log.temp_c->push_back(20.0 + 1e-3 * i);
+  const ImuDwellData d = extract_imu_dwells(log);
+  ASSERT_EQ(d.size(), 24);
+  for (const ImuDwell& w : d.dwells) {
+    ASSERT_TRUE(w.temp_c.has_value()) << w.label;
+    EXPECT_NEAR(*w.temp_c, 20.0 + 1e-3 * 0.5 * static_cast<double>(w.begin + w.end - 1), 1e-9)
+        << w.label;
+  }
+  EXPECT_GT(*d.dwells.back().temp_c, *d.dwells.front().temp_c);
+}
+
 TEST(ImuDwells, AShortDwellIsDroppedAndTheTurnsAroundItJoinThroughIt) {
   // Dwell P10 cut to its first 15 s: its other samples labelled as motion (no gap).
   ImuSamples log = log_without(0, 0);

@@ -25,13 +25,16 @@
 ///  6. checks the answer: convergence, the fit (reduced chi^2 within 0.2 .. 5), and every dwell
 ///     and transition against its own noise (a residual beyond 5 sigma: a dwell that moved, a
 ///     transition that lost motion) — warnings, also in the JSON and, with `strict`, the exit
-///     code (3).
+///     code (3);
+///  7. reports the dwells' mean temperatures when the log has them, and warns when their span
+///     exceeds `temp_span_warn_c` (the coefficients are then a mixture over that range).
 #pragma once
 
 #include <filesystem>
 #include <functional>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -65,6 +68,9 @@ struct ImuCalibrationOptions {
   bool partial = false;
   /// Hours after the experiment at which the gyro bias' wander is predicted (GyroBiasFigures).
   double horizon_h = 24.0;
+  /// A wider span of the dwells' mean temperatures, deg C, warns that the coefficients are a
+  /// mixture over that range (fogcal does not model temperature terms).
+  double temp_span_warn_c = 2.0;
   void validate() const;  ///< OptionError naming the field
 };
 
@@ -76,6 +82,7 @@ struct DwellDiagnostics {
   double norm_dph = 0.0;                         ///< |w| - w_ie, deg/h
   double vertical_dph = 0.0;                     ///< w . u - w_ie sin L, deg/h
   double accel_norm_sigma = 0.0;  ///< its standard deviation under the noise model, ug
+  std::optional<double> temp_c;   ///< mean temperature, deg C, when the log has one
 };
 
 struct TransitionDiagnostics {
@@ -114,6 +121,8 @@ struct ImuCalibrationReport {
   /// after it (calib/gyro_bias_figures.hpp); empty when the biases are not estimated.
   std::optional<GyroBiasFigures> gyro_bias;
   std::vector<DwellDiagnostics> dwells;
+  /// Lowest and highest mean dwell temperature, deg C, when every dwell has one.
+  std::optional<std::pair<double, double>> temp_range_c;
   std::vector<TransitionDiagnostics> transitions;
   Termination termination = Termination::converged;
   /// Required parameters (required_parameters) the data did not determine, held at the preset

@@ -14,6 +14,9 @@
 /// enough); smaller missing stretches inside a dwell are harmless (the mean does not need every
 /// sample).
 ///
+/// Temperature: when the log has one per sample, each dwell carries the mean over its averaged
+/// part (fogcal does not model temperature terms; calibration reports the span).
+///
 /// Short dwells: a dwell (or piece) whose averaged part is shorter than `min_dwell_s` is
 /// dropped, with a warning naming it; the dwells that are kept weigh by their length (the noise
 /// model of calib/imu_problem.hpp uses dwell_s). The log is refused only when fewer than
@@ -51,6 +54,8 @@ struct ImuDwell {
   Eigen::Vector3d gyro = Eigen::Vector3d::Zero();   ///< mean gyro rate, FOG model input units
   Eigen::Vector3d accel = Eigen::Vector3d::Zero();  ///< mean specific force, m/s^2
   std::size_t begin = 0, end = 0;                   ///< averaged samples [begin, end) of the log
+  /// Mean temperature over the averaged part, deg C, when the log has a temperature column.
+  std::optional<double> temp_c;
 };
 
 /// The gyro samples of the transition from dwell `from` to dwell `from + 1` (of the kept dwells).

@@ -61,9 +61,11 @@ struct ImuSamples {
   OutputMatrix gyro;   ///< n x 3, the FOG model's input units (see gyro_unit)
   OutputMatrix accel;  ///< n x 3, m/s^2; 0 rows when the log has no accelerometer data
   std::optional<std::vector<std::string>> labels;  ///< position label per sample (samples CSV)
-  GyroUnit gyro_unit = GyroUnit::counts;           ///< counts (raw outputs) or deg/h
-  double dt_s = 0.0;                               ///< nominal sample interval
-  std::optional<Geodetic> site;                    ///< from the log header when it has one
+  /// Temperature per sample, deg C, when the log has a `temp` column (delimited CSV).
+  std::optional<std::vector<double>> temp_c;
+  GyroUnit gyro_unit = GyroUnit::counts;  ///< counts (raw outputs) or deg/h
+  double dt_s = 0.0;                      ///< nominal sample interval
+  std::optional<Geodetic> site;           ///< from the log header when it has one
 
   std::size_t size() const { return t_s.size(); }
   bool has_accel() const { return accel.rows() > 0 && accel.rows() == gyro.rows(); }
