@@ -373,30 +373,9 @@ class DelimitedCsvReader : public ImuReader {
                         ahead_.size() == 0 ? "no samples" : "fewer than 2 samples");
     }
     header_.dt_s = nominal_interval(ahead_.t_s, header_.source);
-    check_time_step();
+    if (roles_.t >= 0) check_time_step(ahead_.t_s, o_.time_unit, header_.source);
     header_.validate();
     check_units();
-  }
-
-  void check_time_step() const {
-    if (ahead_.size() < kCsvMinCheckRows || roles_.t < 0) return;
-    const double dt = header_.dt_s;
-    const bool unit_stated = o_.time_unit.has_value();
-    if (dt >= 1.0 && !(unit_stated && *o_.time_unit == TimeUnit::s)) {
-      throw_input_error(
-          header_.source, 0,
-          fmt::format("the time steps of the first {} samples are {:.6g} s{}: an IMU log "
-                      "samples faster; are the times in ms (--time-unit ms, or us/ns)? "
-                      "(--time-unit s if they really are seconds)",
-                      ahead_.size(), dt, unit_stated ? " after the declared unit" : ""));
-    }
-    if (dt < 1e-6) {
-      throw_input_error(header_.source, 0,
-                        fmt::format("the time steps of the first {} samples are {:.6g} s (over "
-                                    "1 MHz): the times are in a coarser unit than declared "
-                                    "(--time-unit)",
-                                    ahead_.size(), dt));
-    }
   }
 
   // Mean of the first rows under a reading of the units: the accelerometer norm over g, the

@@ -79,6 +79,29 @@ double nominal_interval(const std::vector<double>& t, std::string_view source) {
   return sum / static_cast<double>(n);
 }
 
+void check_time_step(const std::vector<double>& t, std::optional<TimeUnit> declared,
+                     std::string_view source) {
+  constexpr std::size_t kFirst = 4096, kMinRows = 100;
+  if (declared || t.size() < kMinRows) return;
+  const std::size_t n = std::min(t.size(), kFirst);
+  const double dt = nominal_interval(
+      std::vector<double>(t.begin(), t.begin() + static_cast<std::ptrdiff_t>(n)), source);
+  if (dt >= 1.0) {
+    throw_input_error(
+        source, 0,
+        fmt::format("the time steps of the first {} samples are {:.6g} s: an IMU log samples "
+                    "faster; are the times in ms (--time-unit ms, or us/ns)? (--time-unit s if "
+                    "they really are seconds)",
+                    n, dt));
+  }
+  if (dt < 1e-6) {
+    throw_input_error(source, 0,
+                      fmt::format("the time steps of the first {} samples are {:.6g} s (over "
+                                  "1 MHz): give the unit of the times (--time-unit ms, us or ns)",
+                                  n, dt));
+  }
+}
+
 std::vector<TimeGap> find_time_gaps(const std::vector<double>& t, double dt_s) {
   std::vector<TimeGap> gaps;
   for (std::size_t k = 1; k < t.size(); ++k) {

@@ -8,6 +8,7 @@
 
 #include "fogcal/core/error.hpp"
 #include "fogcal/core/output_file.hpp"
+#include "fogcal/io/imu_samples.hpp"
 #include "io/detail/csv_reader.hpp"
 
 namespace fogcal {
@@ -47,6 +48,9 @@ SampleLog read_samples_csv(const std::filesystem::path& path) {
     if (cp >= 0) log.position->emplace_back(t.field(cp));
   }
   if (log.size() < 2) throw_input_error(t.source(), 0, "fewer than 2 samples");
+  // Times in ms would give dwells of hours (the samples CSV has seconds; --time-unit reads the
+  // file as delimited text with that unit).
+  check_time_step(log.t_s, std::nullopt, t.source());
   const auto n = static_cast<Eigen::Index>(log.t_s.size());
   using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
   log.N = Eigen::Map<const RowMajor>(gyro.data(), n, 3);

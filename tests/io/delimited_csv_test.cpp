@@ -174,6 +174,47 @@ TEST(DelimitedCsv, TimesInMillisecondsDeclaredSecondsAreCaught) {
   EXPECT_DOUBLE_EQ(read_delimited_csv(p, o).log.dt_s, 0.01);
 }
 
+TEST(DelimitedCsv, ADeclaredTimeUnitIsBelieved) {
+  // 1 Hz in ms: steps of 1000 ms = 1 s, a slow log but the unit was given.
+  std::string rows = "t,gx,gy,gz\n";
+  for (int k = 1; k <= 200; ++k) rows += fmt::format("{},1,2,3\n", 1000 * k);
+  const auto p = write_scratch("onehz_ms.csv", rows);
+  DelimitedCsvOptions o;
+  o.time_unit = TimeUnit::ms;
+  EXPECT_DOUBLE_EQ(read_delimited_csv(p, o).log.dt_s, 1.0);
+  // Not declared: the 1000 s steps are refused, with the hint.
+  EXPECT_NE(input_error(p).find("are the times in ms (--time-unit ms"), std::string::npos);
+  // Under 1 us undeclared: refused; declared ns, believed.
+  std::string fast = "t,gx,gy,gz\n";
+  for (int k = 1; k <= 200; ++k) fast += fmt::format("{:.17g},1,2,3\n", 1e-7 * k);
+  const auto f = write_scratch("fast.csv", fast);
+  EXPECT_NE(input_error(f).find("over 1 MHz"), std::string::npos);
+  o.time_unit = TimeUnit::ns;
+  EXPECT_NEAR(read_delimited_csv(f, o).log.dt_s, 1e-16, 1e-22);
+}
+
+TEST(DelimitedCsv, ASamplesCsvInMillisecondsGetsTheSameMessage) {
+  std::string rows = "t,Ngx,Ngy,Ngz\n";
+  for (int k = 1; k <= 200; ++k) rows += fmt::format("{},1,2,3\n", 10 * k);
+  const auto p = write_scratch("samples_ms.csv", rows);
+  std::string message;
+  try {
+    (void)load_imu_samples(p, {});
+  } catch (const InputError& e) {
+    message = e.what();
+  }
+  EXPECT_NE(message.find("the time steps of the first 200 samples are 10 s: an IMU log samples "
+                         "faster; are the times in ms (--time-unit ms"),
+            std::string::npos)
+      << message;
+  // The hint works: --time-unit reads it as delimited text in that unit.
+  ImuSamplesOptions o;
+  o.csv.time_unit = TimeUnit::ms;
+  const ImuSamples s = load_imu_samples(p, o);
+  EXPECT_EQ(s.format, "csv");
+  EXPECT_DOUBLE_EQ(s.dt_s, 0.01);
+}
+
 TEST(DelimitedCsv, UnitMistakesAtRestAreCaught) {
   const std::string h = "t,gx,gy,gz,ax,ay,az\n";
   DelimitedCsvOptions o;

@@ -29,12 +29,13 @@
 ///
 /// Checks (InputError naming file:line:column and the column): every mapped field a finite
 /// number (inf, nan, 1e999 and text refused), the row as long as the map needs, time strictly
-/// increasing. Usual mistakes are caught from the first rows (up to 4096): a median time step
-/// of 1 s or more when no time unit was given (times in ms? give `time_unit`), under 1 us
-/// (times in ns declared coarser?); at a static start (accelerometer mean norm within 3 % of g),
-/// an accelerometer norm of ~1 declared m/s^2 or ~9.8 declared g, and physical gyro rates whose
-/// mean norm is ~57.3x, 1/57.3x, 3600x or 1/3600x the Earth rate (rad/deg or h/s mix-up) or
-/// ~dt x or 1/dt x it (increments declared as rates or the reverse).
+/// increasing. Usual mistakes are caught from the first rows (up to 4096): when no time unit
+/// was given, a median time step of 1 s or more (times in ms? give `time_unit`) or under 1 us
+/// (check_time_step, io/imu_samples.hpp; a declared unit is believed); at a static start
+/// (accelerometer mean norm within 3 % of g), an accelerometer norm of ~1 declared m/s^2 or ~9.8
+/// declared g, and physical gyro rates whose mean norm is ~57.3x, 1/57.3x, 3600x or 1/3600x the
+/// Earth rate (rad/deg or h/s mix-up) or ~dt x or 1/dt x it (increments declared as rates or the
+/// reverse).
 ///
 /// Memory: a chunk of samples at a time; labels and temperatures are kept only when asked
 /// (`keep_labels`, whole-log reads).
@@ -82,7 +83,7 @@ struct DelimitedCsvOptions {
   std::string columns;
   CsvDelimiter delimiter = CsvDelimiter::automatic;
   int skip_rows = 0;                  ///< lines dropped before the header / first data row
-  std::optional<TimeUnit> time_unit;  ///< unset: s, with the "times in ms?" check
+  std::optional<TimeUnit> time_unit;  ///< unset: s, with the "times in ms?" check; set: believed
   double rate_hz = 0.0;               ///< > 0: no time column, t_k = (k + 1) / rate_hz
   GyroUnit gyro_unit =
       GyroUnit::counts;  ///< rates: counts|deg/h|deg/s|rad/s; increments: counts|rad

@@ -75,6 +75,14 @@ struct ImuSamples {
 /// `source` for fewer than 2 stamps or a non-positive median step.
 double nominal_interval(const std::vector<double>& t_s, std::string_view source);
 
+/// The usual time-unit mistake, caught from the first stamps (up to 4096; fewer than 100: not
+/// judged): when no unit was declared (`declared` unset), a median step of 1 s or more (times
+/// in ms? give --time-unit) or under 1 us (over 1 MHz) is refused, InputError naming `source`.
+/// A declared unit is believed. Every reader of timed rows goes through it (samples CSV,
+/// delimited CSV), so the message is the same whatever the format.
+void check_time_step(const std::vector<double>& t_s, std::optional<TimeUnit> declared,
+                     std::string_view source);
+
 /// A stretch of missing rows: a time step longer than 1.5 nominal intervals.
 struct TimeGap {
   std::size_t index = 0;    ///< the sample after the gap
