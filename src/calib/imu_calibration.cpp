@@ -347,6 +347,10 @@ ImuCalibrationReport calibrate_imu(const ImuDwellData& data, const ImuCalibratio
         fmt::format("no preset: started from ideal triads (gyro K = {:.6g} per "
                     "deg/h, no bias, no misalignment{})",
                     r.preset.gyro[Kgx], data.has_accel ? "; accelerometer K = 1" : ""));
+    if (data.gyro_unit == GyroUnit::counts) {
+      if (auto w = physical_rates_as_counts(r.preset.gyro[Kgx]))
+        r.warnings.push_back(std::move(*w));
+    }
   }
   check_units(data, r.preset, r.gravity_mps2, o.units_tolerance);
   const AccelCoefficients accel0 = r.preset.accel.value_or(AccelCoefficients::ideal());

@@ -83,6 +83,21 @@ double unit_scale_factor(GyroUnit unit) {
   return kNaN;
 }
 
+std::optional<std::string> physical_rates_as_counts(double k) {
+  for (const GyroUnit u : {GyroUnit::dph, GyroUnit::dps, GyroUnit::rad_s}) {
+    const double ku = unit_scale_factor(u);
+    if (std::abs(k / ku - 1.0) <= 0.01) {
+      return fmt::format(
+          "the outputs are read as raw counts (--gyro-unit counts, the default) and imply K = "
+          "{:.6g} counts/(deg/h), {:.4g} x the {:.6g} of rates in {}: they look like rates in {} "
+          "— give --gyro-unit {} (the coefficients are otherwise in that unit's scale, and "
+          "navigate must read the log the same way)",
+          k, k / ku, ku, to_string(u), to_string(u), to_string(u));
+    }
+  }
+  return std::nullopt;
+}
+
 Coefficients default_preset(const StaticData& data) {
   const double k = unit_scale_factor(data.unit);
   return Coefficients::ideal(std::isnan(k) ? mean_norm(data.positions) / wgs84::kEarthRateDph : k);
@@ -162,6 +177,9 @@ RecalibrationReport recalibrate(const StaticData& data, const RecalibrationOptio
     rep.notes.push_back(fmt::format(
         "no preset: started from an ideal triad with K = {:.6g} {}, no bias, no misalignment",
         rep.preset[Kgx], coefficient_unit_of(Kgx, data.unit)));
+    if (data.unit == GyroUnit::counts) {
+      if (auto w = physical_rates_as_counts(rep.preset[Kgx])) rep.warnings.push_back(std::move(*w));
+    }
   }
   check_units(data, rep.preset, options.units_tolerance);
 

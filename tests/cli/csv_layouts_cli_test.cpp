@@ -251,6 +251,16 @@ TEST(CsvLayoutsCli, GyroRatesInDegreesPerSecond) {
   const nlohmann::json reference = run_json("calibrate", dph, kLat + " --gyro-unit deg/h");
   expect_same_calibration(reference, run_json("calibrate", rates, kLat + " --gyro-unit deg/s"),
                           "deg_per_s");
+  // Forgotten: read as raw counts the default preset would take K = 1/3600 from the data; the
+  // warning names the flag (calibrate and recalibrate alike), --strict refuses.
+  for (const std::string command : {"calibrate", "recalibrate"}) {
+    const CliRun forgot = run_cli(command + " " + rates.string() + " " + kLat + " --strict");
+    EXPECT_EQ(forgot.exit_code, 3) << command << "\n" << forgot.output;
+    EXPECT_NE(forgot.output.find("they look like rates in deg/s — give --gyro-unit deg/s"),
+              std::string::npos)
+        << command << "\n"
+        << forgot.output;
+  }
   // Declared rad/s: the rest norm is 57.3 x the Earth rate; the error names the unit.
   const CliRun bad = run_cli("calibrate " + rates.string() + " " + kLat + " --gyro-unit rad/s");
   EXPECT_EQ(bad.exit_code, 4) << bad.output;

@@ -143,6 +143,12 @@ Coefficients default_preset(const StaticData& data);
 /// K of an ideal triad whose outputs are in `unit` (output per deg/h): 1 for deg/h, 1/3600 for
 /// deg/s, pi/(180*3600) for rad/s; NaN for counts (the data must tell).
 double unit_scale_factor(GyroUnit unit);
+/// A forgotten gyro unit: the warning (naming --gyro-unit) when the scale factor `k_counts`
+/// that outputs declared raw counts imply (their mean norm / w_ie, counts per deg/h) lies
+/// within 1 % of unit_scale_factor of a physical rate unit (deg/h, deg/s, rad/s), i.e. the
+/// outputs look like rates in that unit; nothing otherwise. `calibrate` and `recalibrate` warn
+/// with it when the default preset takes K from the data.
+std::optional<std::string> physical_rates_as_counts(double k_counts);
 /// The units check of step 2 (InputError naming `data.source`).
 void check_units(const StaticData& data, const Coefficients& preset, double tolerance);
 
