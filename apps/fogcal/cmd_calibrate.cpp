@@ -76,6 +76,7 @@ void register_calibrate(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingFile);
   a->input.add(*sub);
+  a->input.add_axes_map(*sub);
   sub->add_option("--lat", a->lat_deg, "Latitude, deg (default: the log header's)");
   sub->add_option("--height", a->height_m, "Height above the ellipsoid, m")->capture_default_str();
   sub->add_option("--gravity", a->gravity_mps2,

@@ -36,6 +36,13 @@ void InputFlags::add(CLI::App& app) {
                "every sensor column is (gyro counts or rad, accelerometer m/s)");
 }
 
+void InputFlags::add_axes_map(CLI::App& app) {
+  app.add_option("--axes-map", axes_map,
+                 "The file's body axes onto fogcal's Right-Forward-Up, e.g. y,x,-z (fogcal's x = "
+                 "the file's y, y = x, z = -z: from Forward-Right-Down); gyro and accelerometer "
+                 "alike; a mirror (determinant -1) is refused");
+}
+
 DelimitedCsvOptions InputFlags::delimited() const {
   return with_units(csv, gyro_unit, accel_unit, increments);
 }
@@ -47,6 +54,7 @@ ImuSamplesOptions InputFlags::imu_samples() const {
   o.accel_unit = accel_unit;
   o.increments = increments;
   o.csv = csv;
+  if (!axes_map.empty()) o.axes = parse_axes_map(axes_map, "axes_map");
   return o;
 }
 

@@ -19,10 +19,13 @@ struct InputFlags {
   AccelUnit accel_unit = AccelUnit::mps2;
   bool increments = false;
   DelimitedCsvOptions csv;  ///< the layout flags (its unit fields are set by delimited())
+  std::string axes_map;     ///< --axes-map, empty: identity
 
   /// Registers --format, --columns, --delimiter, --skip-rows, --time-unit, --rate,
   /// --gyro-unit, --accel-unit, --increments.
   void add(CLI::App& app);
+  /// Registers --axes-map (commands whose reading applies it: calibrate).
+  void add_axes_map(CLI::App& app);
   /// The delimited layout with the units.
   DelimitedCsvOptions delimited() const;
   ImuSamplesOptions imu_samples() const;

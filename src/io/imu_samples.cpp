@@ -175,7 +175,8 @@ ImuSamples load_imu_samples(const std::filesystem::path& path, const ImuSamplesO
                         "samples CSV t,Ngx,Ngy,Ngz,ax,ay,az or an IMU log); `fogcal "
                         "recalibrate` takes position means");
     case LogContent::samples:
-      return imu_samples_from_log(read_samples_csv(path), o);
+      s = imu_samples_from_log(read_samples_csv(path), o);
+      break;
     case LogContent::stream:
       if (format == LogFormat::csv) {
         DelimitedLog d = read_delimited_csv(path, o.delimited());
@@ -188,6 +189,8 @@ ImuSamples load_imu_samples(const std::filesystem::path& path, const ImuSamplesO
       break;
   }
   s.format = std::string(to_string(format));
+  o.axes.apply_rows(s.gyro);
+  if (s.has_accel()) o.axes.apply_rows(s.accel);
   return s;
 }
 

@@ -183,6 +183,29 @@ TEST(CsvLayoutsCli, TemperaturePerDwellAndItsSpanReported) {
   EXPECT_TRUE(canonical["temp_range_c"].is_null());
 }
 
+TEST(CsvLayoutsCli, AnotherBodyFrameWithAnAxesMap) {
+  const Experiment& e = Experiment::get();
+  // Forward-Right-Down: the file's x is fogcal's y, its y fogcal's x, its z minus fogcal's z.
+  auto neg = [](const std::string& v) { return v[0] == '-' ? v.substr(1) : "-" + v; };
+  const fs::path frd = e.write("frd.csv", "t,gx,gy,gz,ax,ay,az,position\n", [&neg](const Row& r) {
+    return fmt::format("{},{},{},{},{},{},{},{}", r[0], r[2], r[1], neg(r[3]), r[5], r[4],
+                       neg(r[6]), r[7]);
+  });
+  const nlohmann::json canonical = run_json("calibrate", e.canonical, kLat);
+  expect_same_calibration(canonical, run_json("calibrate", frd, kLat + " --axes-map y,x,-z"),
+                          "axes_map");
+  // Without the map the log is another body frame: other coefficients.
+  const nlohmann::json unmapped = run_json("calibrate", frd, kLat + " --partial");
+  if (!unmapped.empty()) {
+    EXPECT_GT(max_relative_difference(canonical, unmapped, {"gyro", "accel"}), 1e-6);
+  }
+  // A mirror is refused, naming the flag.
+  const CliRun bad = run_cli("calibrate " + frd.string() + " " + kLat + " --axes-map y,x,z");
+  EXPECT_EQ(bad.exit_code, 5) << bad.output;
+  EXPECT_NE(bad.output.find("--axes-map"), std::string::npos) << bad.output;
+  EXPECT_NE(bad.output.find("mirrors the frame"), std::string::npos) << bad.output;
+}
+
 TEST(CsvLayoutsCli, SemicolonHeaderlessWithAColumnMap) {
   const Experiment& e = Experiment::get();
   const fs::path semi =

@@ -28,6 +28,7 @@
 
 #include "fogcal/core/enum_names.hpp"
 #include "fogcal/geo/geodetic.hpp"
+#include "fogcal/io/axes_map.hpp"
 #include "fogcal/io/delimited_csv.hpp"
 #include "fogcal/io/imu_log.hpp"
 #include "fogcal/io/log_format.hpp"
@@ -49,6 +50,9 @@ struct ImuSamplesOptions {
   /// Delimited CSV: the layout (columns, delimiter, rows, time); its unit fields are ignored,
   /// the three above apply (delimited()).
   DelimitedCsvOptions csv;
+  /// The file's body axes onto fogcal's (io/axes_map.hpp), applied to both triads of every
+  /// format after reading; identity by default.
+  AxesMap axes;
   void validate() const;  ///< OptionError naming the field
   /// `csv` with the units above.
   DelimitedCsvOptions delimited() const;
