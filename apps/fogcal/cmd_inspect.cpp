@@ -53,6 +53,7 @@ void register_inspect(CLI::App& app) {
   sub->add_option("--coefficients", args->coefficients, "Coefficients JSON to compensate with")
       ->check(CLI::ExistingFile);
   args->input.add(*sub);
+  args->input.add_axes_map(*sub);
   sub->add_option("--json", args->json, "Write the summary as JSON");
   sub->add_flag("--force", args->force, "Overwrite an existing output");
   sub->callback([args] { run(*args); });

@@ -65,6 +65,7 @@ void register_recalibrate(CLI::App& app) {
       "default");
   sub->add_option("FILE", a->file, "Static data file")->required()->check(CLI::ExistingFile);
   a->input.add(*sub);
+  a->input.add_axes_map(*sub);
   sub->add_option("--preset", a->preset,
                   "Preset coefficients JSON (the last calibration: starting point, box centre, "
                   "held gauge). Default: an ideal triad in the data's unit")

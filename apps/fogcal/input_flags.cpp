@@ -64,6 +64,7 @@ void InputFlags::apply(StaticDataOptions& o) const {
   o.accel_unit = accel_unit;
   o.increments = increments;
   o.csv = csv;
+  if (!axes_map.empty()) o.axes = parse_axes_map(axes_map, "axes_map");
 }
 
 void InputFlags::apply(report::AllanInputOptions& o) const {

@@ -24,7 +24,7 @@ struct InputFlags {
   /// Registers --format, --columns, --delimiter, --skip-rows, --time-unit, --rate,
   /// --gyro-unit, --accel-unit, --increments.
   void add(CLI::App& app);
-  /// Registers --axes-map (commands whose reading applies it: calibrate).
+  /// Registers --axes-map (commands whose reading applies it: calibrate, recalibrate, inspect).
   void add_axes_map(CLI::App& app);
   /// The delimited layout with the units.
   DelimitedCsvOptions delimited() const;

@@ -109,6 +109,15 @@ StaticData load_static_data(const std::filesystem::path& path, const StaticDataO
       break;
     }
   }
+  if (!o.axes.identity()) {
+    if (d.positions.attitudes) {
+      throw_option_error("axes_map",
+                         fmt::format("'{}' states the attitudes of its positions in its own body "
+                                     "frame: the axes map does not apply to them",
+                                     path.string()));
+    }
+    o.axes.apply_rows(d.positions.N);
+  }
   if (d.positions.size() < o.min_positions) {
     throw_input_error(path.string(), 0,
                       fmt::format("{} static position(s) found; at least {} are needed",

@@ -194,6 +194,15 @@ TEST(CsvLayoutsCli, AnotherBodyFrameWithAnAxesMap) {
   const nlohmann::json canonical = run_json("calibrate", e.canonical, kLat);
   expect_same_calibration(canonical, run_json("calibrate", frd, kLat + " --axes-map y,x,-z"),
                           "axes_map");
+  // recalibrate and inspect take the map too.
+  const nlohmann::json r0 = run_json("recalibrate", e.canonical, kLat);
+  const nlohmann::json r1 = run_json("recalibrate", frd, kLat + " --axes-map y,x,-z");
+  ASSERT_FALSE(r0.empty() || r1.empty());
+  EXPECT_EQ(max_relative_difference(r0, r1, {"parameters"}), 0.0);
+  const nlohmann::json i0 = run_json("inspect", e.canonical, "");
+  const nlohmann::json i1 = run_json("inspect", frd, "--axes-map y,x,-z");
+  ASSERT_FALSE(i0.empty() || i1.empty());
+  EXPECT_EQ(i0["positions"], i1["positions"]);
   // Without the map the log is another body frame: other coefficients.
   const nlohmann::json unmapped = run_json("calibrate", frd, kLat + " --partial");
   if (!unmapped.empty()) {

@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <string>
 
+#include "fogcal/io/axes_map.hpp"
 #include "fogcal/io/delimited_csv.hpp"
 #include "fogcal/io/imu_log.hpp"
 #include "fogcal/io/log_format.hpp"
@@ -46,6 +47,9 @@ struct StaticDataOptions {
   AccelUnit accel_unit = AccelUnit::mps2;
   /// Delimited CSV: the layout; its unit fields are ignored, the ones above apply.
   DelimitedCsvOptions csv;
+  /// The file's body axes onto fogcal's (io/axes_map.hpp), applied to the position means of
+  /// every format (the segment detector is invariant under it); identity by default.
+  AxesMap axes;
   void validate() const;  ///< OptionError naming the field
   /// `csv` with the units above.
   DelimitedCsvOptions delimited() const;
