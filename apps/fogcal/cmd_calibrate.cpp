@@ -81,6 +81,7 @@ void register_calibrate(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingFile);
   a->input.add(*sub);
+  a->input.add_axes_map(*sub);
   sub->add_option("--lat", a->lat_deg, "Latitude, deg (default: the log header's)");
   sub->add_option("--height", a->height_m, "Height above the ellipsoid, m")->capture_default_str();
   sub->add_option("--gravity", a->gravity_mps2,
@@ -88,6 +89,10 @@ void register_calibrate(CLI::App& app) {
                   "--lat/--height)");
   sub->add_option("--horizon-h", a->o.horizon_h,
                   "Hours after the experiment at which the gyro bias' wander is predicted")
+      ->capture_default_str();
+  sub->add_option("--temp-span-warn", a->o.temp_span_warn_c,
+                  "Warn when the dwells' mean temperatures (a temp column) span more than this, "
+                  "deg C: the coefficients are then a mixture over that range")
       ->capture_default_str();
   sub->add_flag("--partial", a->o.partial,
                 "When the log cannot determine every coefficient the sources must: estimate what "

@@ -20,6 +20,7 @@ struct InputFlags {
   bool increments = false;
   DelimitedCsvOptions csv;  ///< the layout flags (its unit fields are set by delimited())
   double max_gap_s = 0.0;   ///< --max-gap of the static commands; 0: the io default
+  std::string axes_map;     ///< --axes-map, empty: identity
 
   /// Registers --max-gap (a longer time step splits a dwell) for the commands that cut a log
   /// into dwells (calibrate, recalibrate, inspect); navigate's own --max-gap differs.
@@ -28,6 +29,8 @@ struct InputFlags {
   /// Registers --format, --columns, --delimiter, --skip-rows, --time-unit, --rate,
   /// --gyro-unit, --accel-unit, --increments.
   void add(CLI::App& app);
+  /// Registers --axes-map (commands whose reading applies it: calibrate, recalibrate, inspect).
+  void add_axes_map(CLI::App& app);
   /// The delimited layout with the units.
   DelimitedCsvOptions delimited() const;
   ImuSamplesOptions imu_samples() const;

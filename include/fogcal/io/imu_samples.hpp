@@ -28,6 +28,7 @@
 
 #include "fogcal/core/enum_names.hpp"
 #include "fogcal/geo/geodetic.hpp"
+#include "fogcal/io/axes_map.hpp"
 #include "fogcal/io/delimited_csv.hpp"
 #include "fogcal/io/imu_log.hpp"
 #include "fogcal/io/log_format.hpp"
@@ -49,6 +50,9 @@ struct ImuSamplesOptions {
   /// Delimited CSV: the layout (columns, delimiter, rows, time); its unit fields are ignored,
   /// the three above apply (delimited()).
   DelimitedCsvOptions csv;
+  /// The file's body axes onto fogcal's (io/axes_map.hpp), applied to both triads of every
+  /// format after reading; identity by default.
+  AxesMap axes;
   void validate() const;  ///< OptionError naming the field
   /// `csv` with the units above.
   DelimitedCsvOptions delimited() const;
@@ -61,9 +65,11 @@ struct ImuSamples {
   OutputMatrix gyro;   ///< n x 3, the FOG model's input units (see gyro_unit)
   OutputMatrix accel;  ///< n x 3, m/s^2; 0 rows when the log has no accelerometer data
   std::optional<std::vector<std::string>> labels;  ///< position label per sample (samples CSV)
-  GyroUnit gyro_unit = GyroUnit::counts;           ///< counts (raw outputs) or deg/h
-  double dt_s = 0.0;                               ///< nominal sample interval
-  std::optional<Geodetic> site;                    ///< from the log header when it has one
+  /// Temperature per sample, deg C, when the log has a `temp` column (delimited CSV).
+  std::optional<std::vector<double>> temp_c;
+  GyroUnit gyro_unit = GyroUnit::counts;  ///< counts (raw outputs) or deg/h
+  double dt_s = 0.0;                      ///< nominal sample interval
+  std::optional<Geodetic> site;           ///< from the log header when it has one
 
   std::size_t size() const { return t_s.size(); }
   bool has_accel() const { return accel.rows() > 0 && accel.rows() == gyro.rows(); }
@@ -72,6 +78,14 @@ struct ImuSamples {
 /// The nominal interval of a series of time stamps (see the file comment); InputError naming
 /// `source` for fewer than 2 stamps or a non-positive median step.
 double nominal_interval(const std::vector<double>& t_s, std::string_view source);
+
+/// The usual time-unit mistake, caught from the first stamps (up to 4096; fewer than 100: not
+/// judged): when no unit was declared (`declared` unset), a median step of 1 s or more (times
+/// in ms? give --time-unit) or under 1 us (over 1 MHz) is refused, InputError naming `source`.
+/// A declared unit is believed. Every reader of timed rows goes through it (samples CSV,
+/// delimited CSV), so the message is the same whatever the format.
+void check_time_step(const std::vector<double>& t_s, std::optional<TimeUnit> declared,
+                     std::string_view source);
 
 /// A stretch of missing rows: a time step longer than 1.5 nominal intervals.
 struct TimeGap {
