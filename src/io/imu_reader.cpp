@@ -91,8 +91,12 @@ ImuFormat detect_imu_format(const std::filesystem::path& path) {
   if (log_format_info(f).content != LogContent::stream) {
     throw_input_error(path.string(), 0,
                       fmt::format("read as {} ({}): not an IMU log (a fogcal IMU CSV, a "
-                                  "delimited CSV, a PSINS log or FRD increments)",
-                                  to_string(f), log_format_info(f).summary));
+                                  "delimited CSV, a PSINS log or FRD increments){}",
+                                  to_string(f), log_format_info(f).summary,
+                                  f == LogFormat::samples_csv
+                                      ? "; its samples can be read as a delimited CSV: give "
+                                        "--format csv"
+                                      : ""));
   }
   return f;
 }
