@@ -20,6 +20,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_test_util.hpp"
+#include "rotation_experiment.hpp"
 
 // A namespace of its own: the CLI tests are compiled in unity batches.
 namespace fogcal::testing::csv_layouts {
@@ -27,32 +28,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-using Row = std::vector<std::string>;  // t,Ngx,Ngy,Ngz,ax,ay,az,position
+using Row = RotationExperiment::Row;  // t,Ngx,Ngy,Ngz,ax,ay,az,position
 
-// The simulated experiment (24 dwells of 40 s at 50 Hz) as rows of the canonical samples CSV.
-struct Experiment {
-  fs::path dir = cli_scratch("csv_layouts");
-  fs::path canonical = dir / "rot.csv";
-  std::vector<Row> rows;
-
-  Experiment() {
-    const CliRun r = run_cli(
-        "simulate static --samples --rotations --dwell 40 --rate 50 --seed 11 "
-        "--out " +
-        canonical.string());
-    EXPECT_EQ(r.exit_code, 0) << r.output;
-    std::ifstream in(canonical);
-    std::string line;
-    std::getline(in, line);
-    EXPECT_EQ(line, "t,Ngx,Ngy,Ngz,ax,ay,az,position");
-    while (std::getline(in, line)) {
-      Row row;
-      std::stringstream ss(line);
-      for (std::string f; std::getline(ss, f, ',');) row.push_back(f);
-      EXPECT_EQ(row.size(), 8u) << line;
-      rows.push_back(row);
-    }
-  }
+// The simulated experiment as rows of the canonical samples CSV.
+struct Experiment : RotationExperiment {
+  Experiment() : RotationExperiment("csv_layouts") {}
   static const Experiment& get() {
     static const Experiment e;
     return e;
@@ -70,17 +50,6 @@ struct Experiment {
 
 std::string g17(double v) {
   return fmt::format("{:.17g}", v);
-}
-
-nlohmann::json run_json(const std::string& command, const fs::path& file,
-                        const std::string& flags) {
-  const fs::path json = file.string() + "." + command + ".json";
-  fs::remove(json);
-  const CliRun r =
-      run_cli(command + " " + file.string() + " " + flags + " --json " + json.string());
-  EXPECT_EQ(r.exit_code, 0) << command << " " << file << " " << flags << "\n" << r.output;
-  if (r.exit_code != 0) return {};
-  return read_json(json);
 }
 
 // The largest relative difference between the coefficient objects a[key] and b[key] (every
