@@ -58,6 +58,7 @@ void register_allan(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingFile);
   a->input.add(*sub);
+  a->input.add_axes_map(*sub);
   sub->add_option("--coefficients", a->coefficients,
                   "Coefficients JSON: compensate the gyro outputs to deg/h (needed for raw counts)")
       ->check(CLI::ExistingFile);

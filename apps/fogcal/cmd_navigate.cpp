@@ -37,7 +37,8 @@ void run(NavigateArgs& a) {
   if (!a.out.empty() && a.coefficients.size() > 1) {
     throw_option_error("--out", "writes one trajectory: give one coefficient set");
   }
-  const auto reader = open_imu_reader(a.imu, a.input.format, a.input.delimited());
+  const auto reader =
+      map_axes(open_imu_reader(a.imu, a.input.format, a.input.delimited()), a.input.axes());
   const std::vector<judge::CoefficientSet> sets = judge::read_coefficient_sets(a.coefficients);
   std::optional<TrajectoryLog> ref;
   if (!a.reference.empty()) ref = read_reference_csv(a.reference);
@@ -82,6 +83,7 @@ void register_navigate(CLI::App& app) {
       "log) and report the positioning errors with the linear model's prediction");
   sub->add_option("IMU", a->imu, "IMU log")->required()->check(CLI::ExistingFile);
   a->input.add(*sub);
+  a->input.add_axes_map(*sub);
   sub->add_option("--coefficients", a->coefficients,
                   "Coefficients JSON files, comma-separated (required for raw outputs); a "
                   "recalibration result also gives its covariance")

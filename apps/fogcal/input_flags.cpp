@@ -45,6 +45,10 @@ void InputFlags::add_axes_map(CLI::App& app) {
                  "alike; a mirror (determinant -1) is refused");
 }
 
+AxesMap InputFlags::axes() const {
+  return axes_map.empty() ? AxesMap{} : parse_axes_map(axes_map, "axes_map");
+}
+
 DelimitedCsvOptions InputFlags::delimited() const {
   return with_units(csv, gyro_unit, accel_unit, increments);
 }
@@ -56,7 +60,7 @@ ImuSamplesOptions InputFlags::imu_samples() const {
   o.accel_unit = accel_unit;
   o.increments = increments;
   o.csv = csv;
-  if (!axes_map.empty()) o.axes = parse_axes_map(axes_map, "axes_map");
+  o.axes = axes();
   return o;
 }
 
@@ -75,7 +79,7 @@ void InputFlags::apply(StaticDataOptions& o) const {
   o.accel_unit = accel_unit;
   o.increments = increments;
   o.csv = csv;
-  if (!axes_map.empty()) o.axes = parse_axes_map(axes_map, "axes_map");
+  o.axes = axes();
 }
 
 void InputFlags::apply(AllanInputOptions& o) const {
@@ -84,6 +88,7 @@ void InputFlags::apply(AllanInputOptions& o) const {
   o.accel_unit = accel_unit;
   o.increments = increments;
   o.csv = csv;
+  o.axes_map = axes();
 }
 
 }  // namespace fogcal::cli

@@ -29,8 +29,11 @@ struct InputFlags {
   /// Registers --format, --columns, --delimiter, --skip-rows, --time-unit, --rate,
   /// --gyro-unit, --accel-unit, --increments.
   void add(CLI::App& app);
-  /// Registers --axes-map (commands whose reading applies it: calibrate, recalibrate, inspect).
+  /// Registers --axes-map (every command that reads a log: calibrate, recalibrate, inspect,
+  /// allan, navigate).
   void add_axes_map(CLI::App& app);
+  /// The parsed --axes-map (identity when not given); OptionError naming it.
+  AxesMap axes() const;
   /// The delimited layout with the units.
   DelimitedCsvOptions delimited() const;
   ImuSamplesOptions imu_samples() const;

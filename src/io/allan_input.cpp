@@ -123,6 +123,8 @@ void select_axes(AllanInput& in, const AllanInputOptions& o) {
 
 void read_samples(const fs::path& path, const AllanInputOptions& o, AllanInput& in) {
   SampleLog log = read_samples_csv(path);
+  o.axes_map.apply_rows(log.N);
+  if (log.accel) o.axes_map.apply_rows(*log.accel);
   in.source = log.source;
   in.format = std::string(to_string(LogFormat::samples_csv));
   if (o.gyro_unit == GyroUnit::rad || o.accel_unit == AccelUnit::mps) {
@@ -166,8 +168,9 @@ void read_samples(const fs::path& path, const AllanInputOptions& o, AllanInput& 
 
 void read_imu(const fs::path& path, LogFormat format, const AllanInputOptions& o, AllanInput& in,
               const std::function<void(double)>& progress) {
-  const std::unique_ptr<ImuReader> reader =
-      open_imu_reader(path, format, with_units(o.csv, o.gyro_unit, o.accel_unit, o.increments));
+  const std::unique_ptr<ImuReader> reader = map_axes(
+      open_imu_reader(path, format, with_units(o.csv, o.gyro_unit, o.accel_unit, o.increments)),
+      o.axes_map);
   const ImuHeader& h = reader->header();
   in.source = h.source;
   in.format = std::string(to_string(format));

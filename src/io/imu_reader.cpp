@@ -3,11 +3,15 @@
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
+#include <memory>
+#include <utility>
 
 #include <fmt/format.h>
 
 #include "fogcal/core/error.hpp"
 #include "fogcal/core/input_file.hpp"
+#include "fogcal/geo/attitude.hpp"
+#include "fogcal/io/axes_map.hpp"
 #include "fogcal/io/delimited_csv.hpp"
 #include "io/detail/imu_readers.hpp"
 
@@ -83,6 +87,34 @@ class MemoryReader : public ImuReader {
   const RawImuLog& log_;
 };
 
+// Another reader's samples with the file's body axes mapped onto fogcal's.
+class AxesMappedReader : public ImuReader {
+ public:
+  AxesMappedReader(std::unique_ptr<ImuReader> inner, const AxesMap& map)
+      : inner_(std::move(inner)), map_(map) {
+    header_ = inner_->header();
+    if (header_.att0) {
+      Eigen::Matrix3d m;
+      for (int i = 0; i < 3; ++i) m.col(i) = map_.apply(Eigen::Vector3d::Unit(i));
+      header_.att0 = attitude_from_dcm(dcm_from_attitude(*header_.att0) * m.transpose());
+    }
+  }
+  double fraction_read() const override { return inner_->fraction_read(); }
+  bool read(ImuChunk& chunk, std::size_t max_samples) override {
+    const bool more = inner_->read(chunk, max_samples);
+    for (Eigen::Index k = 0; k < static_cast<Eigen::Index>(chunk.size()); ++k) {
+      chunk.gyro.col(k) = map_.apply(chunk.gyro.col(k));
+      chunk.accel.col(k) = map_.apply(chunk.accel.col(k));
+    }
+    samples_ = inner_->samples_read();
+    return more;
+  }
+
+ private:
+  std::unique_ptr<ImuReader> inner_;
+  AxesMap map_;
+};
+
 }  // namespace
 }  // namespace io::detail
 
@@ -132,6 +164,11 @@ std::unique_ptr<ImuReader> open_imu_reader(const std::filesystem::path& path, Im
                                            "imu-csv, csv, psins, psins-bin32, psins-bin64, "
                                            "increments)",
                                            to_string(format)));
+}
+
+std::unique_ptr<ImuReader> map_axes(std::unique_ptr<ImuReader> reader, const AxesMap& map) {
+  if (map.identity()) return reader;
+  return std::make_unique<io::detail::AxesMappedReader>(std::move(reader), map);
 }
 
 std::unique_ptr<ImuReader> memory_imu_reader(const RawImuLog& log) {

@@ -308,39 +308,120 @@ TEST(CsvLayoutsCli, GyroRatesInDegreesPerSecond) {
   }
 }
 
-TEST(CsvLayoutsCli, NavigateReadsAVendorCsvAsItsImuCsv) {
-  const Experiment& e = Experiment::get();
-  const fs::path imu = e.dir / "rot_imu.csv", coef = e.dir / "coef.json";
-  CliRun r = run_cli(
-      "simulate static --samples --rotations --dwell 40 --rate 50 --seed 11 "
-      "--format imu-csv --out " +
-      imu.string());
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  r = run_cli("calibrate " + e.canonical.string() + " " + kLat + " --out " + coef.string());
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  // The IMU CSV's rows under vendor names, semicolons, no header line of fogcal's.
-  std::ifstream in(imu);
+// The experiment as fogcal's IMU CSV (its data lines) and coefficients calibrated from it, for
+// navigate.
+struct NavInputs {
+  fs::path imu, coef;
   std::vector<std::string> lines;
-  for (std::string l; std::getline(in, l);) {
-    if (!l.empty() && l[0] != '#' && l.rfind("t_s", 0) != 0) lines.push_back(l);
-  }
-  const fs::path vendor = e.dir / "nav_vendor.csv";
-  {
-    std::ofstream out(vendor);
-    out << "timestamp;gyro_x;gyro_y;gyro_z;acc_x;acc_y;acc_z\n";
-    for (std::string l : lines) {
-      std::replace(l.begin(), l.end(), ',', ';');
-      out << l << '\n';
+
+  NavInputs() {
+    const Experiment& e = Experiment::get();
+    imu = e.dir / "rot_imu.csv";
+    coef = e.dir / "coef.json";
+    CliRun r = run_cli(
+        "simulate static --samples --rotations --dwell 40 --rate 50 --seed 11 "
+        "--format imu-csv --out " +
+        imu.string());
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    r = run_cli("calibrate " + e.canonical.string() + " " + kLat + " --out " + coef.string());
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    std::ifstream in(imu);
+    for (std::string l; std::getline(in, l);) {
+      if (!l.empty() && l[0] != '#' && l.rfind("t_s", 0) != 0) lines.push_back(l);
     }
   }
-  const std::string flags = "--coefficients " + coef.string() +
-                            " --max-duration-s 30 --no-prediction --position 45.7 126.6 0";
-  const nlohmann::json a = run_json("navigate", imu, flags);
-  const nlohmann::json b = run_json("navigate", vendor, flags + " --format csv");
+  static const NavInputs& get() {
+    static const NavInputs n;
+    return n;
+  }
+  std::string flags() const {
+    return "--coefficients " + coef.string() +
+           " --max-duration-s 30 --no-prediction --position 45.7 126.6 0";
+  }
+};
+
+void expect_same_navigation(const nlohmann::json& a, const nlohmann::json& b) {
   ASSERT_FALSE(a.empty() || b.empty());
   for (const char* key : {"final_position_error_m", "max_position_error_m", "final_north_error_m",
                           "final_east_error_m", "samples", "alignment"}) {
     EXPECT_EQ(a[key], b[key]) << key;
+  }
+}
+
+TEST(CsvLayoutsCli, NavigateReadsAVendorCsvAsItsImuCsv) {
+  const Experiment& e = Experiment::get();
+  const NavInputs& n = NavInputs::get();
+  // The IMU CSV's rows under vendor names, semicolons, no header line of fogcal's.
+  const fs::path vendor = e.dir / "nav_vendor.csv";
+  {
+    std::ofstream out(vendor);
+    out << "timestamp;gyro_x;gyro_y;gyro_z;acc_x;acc_y;acc_z\n";
+    for (std::string l : n.lines) {
+      std::replace(l.begin(), l.end(), ',', ';');
+      out << l << '\n';
+    }
+  }
+  expect_same_navigation(run_json("navigate", n.imu, n.flags()),
+                         run_json("navigate", vendor, n.flags() + " --format csv"));
+}
+
+// allan and navigate read through the streaming reader (allan a samples CSV too): a log in
+// Forward-Right-Down read with --axes-map y,x,-z gives the canonical log's figures exactly.
+TEST(CsvLayoutsCli, AllanAndNavigateTakeTheAxesMap) {
+  const Experiment& e = Experiment::get();
+  auto neg = [](const std::string& v) { return v[0] == '-' ? v.substr(1) : "-" + v; };
+  auto frd = [&neg](const Row& r) {
+    return fmt::format("{},{},{},{},{},{},{}", r[0], r[2], r[1], neg(r[3]), r[5], r[4], neg(r[6]));
+  };
+  // A delimited CSV (the stream) and a samples CSV (Ngx.. names: read whole), each against the
+  // canonical axes in its own format (the two paths convert accelerations differently, in the
+  // last bits).
+  const fs::path stream = e.write("frd_stream.csv", "t,gx,gy,gz,ax,ay,az\n", frd);
+  const fs::path samples = e.write("frd_samples.csv", "t,Ngx,Ngy,Ngz,ax,ay,az\n", frd);
+  const fs::path rfu_stream = e.write("rfu_stream.csv", "t,gx,gy,gz,ax,ay,az\n", [](const Row& r) {
+    return fmt::format("{},{},{},{},{},{},{}", r[0], r[1], r[2], r[3], r[4], r[5], r[6]);
+  });
+  const std::string window = " --start 0 --end 38 --bootstrap 0";
+  const char* axes[] = {"gx", "gy", "gz", "ax", "ay", "az"};
+  for (const auto& [file, reference] :
+       {std::pair(stream, rfu_stream), std::pair(samples, e.canonical)}) {
+    const nlohmann::json a0 = run_json("allan", reference, window);
+    const nlohmann::json a1 = run_json("allan", file, "--axes-map y,x,-z" + window);
+    ASSERT_FALSE(a0.empty() || a1.empty()) << file;
+    for (const char* axis : axes) {
+      EXPECT_EQ(a0["axes"][axis]["adev"], a1["axes"][axis]["adev"]) << file << " " << axis;
+    }
+    // Without the map fogcal's x is the file's x (the canonical y): another curve.
+    const nlohmann::json unmapped = run_json("allan", file, window);
+    ASSERT_FALSE(unmapped.empty()) << file;
+    EXPECT_NE(a0["axes"]["gx"]["adev"], unmapped["axes"]["gx"]["adev"]) << file;
+    EXPECT_NE(a0["axes"]["ax"]["adev"], unmapped["axes"]["ax"]["adev"]) << file;
+  }
+  // navigate: the IMU CSV's rows in FRD.
+  const NavInputs& n = NavInputs::get();
+  const fs::path nav = e.dir / "nav_frd.csv";
+  {
+    std::ofstream out(nav);
+    out << "t,gx,gy,gz,ax,ay,az\n";
+    for (const std::string& l : n.lines) {
+      Row r;
+      std::stringstream ss(l);
+      for (std::string f; std::getline(ss, f, ',');) r.push_back(f);
+      ASSERT_EQ(r.size(), 7u) << l;
+      out << frd(r) << '\n';
+    }
+  }
+  const nlohmann::json canonical = run_json("navigate", n.imu, n.flags());
+  expect_same_navigation(canonical,
+                         run_json("navigate", nav, n.flags() + " --format csv --axes-map y,x,-z"));
+  const nlohmann::json unmapped = run_json("navigate", nav, n.flags() + " --format csv");
+  ASSERT_FALSE(unmapped.empty());
+  EXPECT_NE(canonical["final_position_error_m"], unmapped["final_position_error_m"]);
+  // A mirror is refused on both, naming the flag.
+  for (const std::string& command : {"allan " + stream.string(), "navigate " + nav.string()}) {
+    const CliRun bad = run_cli(command + " --axes-map y,x,z");
+    EXPECT_EQ(bad.exit_code, 5) << bad.output;
+    EXPECT_NE(bad.output.find("--axes-map"), std::string::npos) << bad.output;
   }
 }
 

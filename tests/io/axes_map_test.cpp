@@ -2,11 +2,14 @@
 // map applied as v_fogcal = M v_file.
 #include "fogcal/io/axes_map.hpp"
 
+#include <memory>
 #include <string>
 
 #include <gtest/gtest.h>
 
 #include "fogcal/core/error.hpp"
+#include "fogcal/geo/attitude.hpp"
+#include "fogcal/io/imu_reader.hpp"
 
 namespace fogcal::axes_map_test {
 namespace {
@@ -51,6 +54,43 @@ TEST(AxesMap, MirrorsAndMalformedMapsAreRefused) {
   EXPECT_NE(option_error("x,x,z").find("axis x given twice"), std::string::npos);
   EXPECT_NE(option_error("x,y,w").find("unknown axis 'w'"), std::string::npos);
   EXPECT_NE(option_error("x,y,--z").find("unknown axis"), std::string::npos);
+}
+
+TEST(AxesMap, AMappedReaderPermutesEveryChunkAndTheInitialAttitude) {
+  RawImuLog log;
+  log.source = "memory";
+  log.dt_s = 0.01;
+  log.att0 = Attitude{10.0, -20.0, 30.0};
+  log.t_s = {0.01, 0.02, 0.03};
+  log.gyro.resize(3, 3);
+  log.accel.resize(3, 3);
+  log.gyro << 1, 4, 7, 2, 5, 8, 3, 6, 9;
+  log.accel = -2.0 * log.gyro;
+  const AxesMap m = parse_axes_map("y,x,-z", "axes_map");
+  const std::unique_ptr<ImuReader> r = map_axes(memory_imu_reader(log), m);
+  ImuChunk c;
+  std::size_t n = 0;
+  while (r->read(c, 2)) {
+    for (std::size_t k = 0; k < c.size(); ++k, ++n) {
+      const auto i = static_cast<Eigen::Index>(k), j = static_cast<Eigen::Index>(n);
+      EXPECT_EQ(c.t_s[k], log.t_s[n]);
+      EXPECT_EQ(Eigen::Vector3d(c.gyro.col(i)), m.apply(log.gyro.col(j)));
+      EXPECT_EQ(Eigen::Vector3d(c.accel.col(i)), m.apply(log.accel.col(j)));
+    }
+    EXPECT_EQ(r->samples_read(), n);
+  }
+  EXPECT_EQ(n, 3u);
+  EXPECT_EQ(r->fraction_read(), 1.0);
+  // The same body vector lands on the same navigation vector in either frame.
+  ASSERT_TRUE(r->header().att0);
+  const Eigen::Vector3d v(0.3, -0.5, 0.8);
+  EXPECT_LT(
+      (dcm_from_attitude(*r->header().att0) * m.apply(v) - dcm_from_attitude(*log.att0) * v).norm(),
+      1e-12);
+  // The identity: the reader itself.
+  auto plain = memory_imu_reader(log);
+  ImuReader* const p = plain.get();
+  EXPECT_EQ(map_axes(std::move(plain), AxesMap{}).get(), p);
 }
 
 }  // namespace

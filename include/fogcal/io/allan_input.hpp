@@ -39,6 +39,7 @@
 #include <vector>
 
 #include "fogcal/core/enum_names.hpp"
+#include "fogcal/io/axes_map.hpp"
 #include "fogcal/io/delimited_csv.hpp"
 #include "fogcal/io/log_format.hpp"
 #include "fogcal/model/coefficients.hpp"
@@ -74,6 +75,9 @@ struct AllanInputOptions {
   AccelUnit accel_unit = AccelUnit::mps2;
   /// Delimited CSV: the layout; its unit fields are ignored, the ones above apply.
   DelimitedCsvOptions csv;
+  /// The file's body axes onto fogcal's (io/axes_map.hpp), applied to both triads of every
+  /// sample before the coefficients (which are in fogcal's frame).
+  AxesMap axes_map;
   /// Compensates the gyro outputs with the FOG model (see the file comment).
   std::optional<Coefficients> coefficients;
   std::string coefficients_source;  ///< the coefficients file, for the report

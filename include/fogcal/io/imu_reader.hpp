@@ -35,6 +35,7 @@ namespace fogcal {
 using ImuFormat = LogFormat;
 
 struct DelimitedCsvOptions;
+struct AxesMap;
 
 /// A block of consecutive samples in the header's units (column k = sample k of the block).
 struct ImuChunk {
@@ -73,6 +74,11 @@ std::unique_ptr<ImuReader> open_imu_reader(const std::filesystem::path& path,
                                            ImuFormat format = ImuFormat::automatic);
 std::unique_ptr<ImuReader> open_imu_reader(const std::filesystem::path& path, ImuFormat format,
                                            const DelimitedCsvOptions& csv);
+/// `reader` seen in fogcal's body frame: every chunk's gyro and accelerometer triads taken from
+/// the file's body axes onto fogcal's by `map` (io/axes_map.hpp, v_fogcal = M v_file), and the
+/// header's initial attitude with them (C_b^n of fogcal's body = C_b^n of the file's times M^T).
+/// The reader itself for the identity.
+std::unique_ptr<ImuReader> map_axes(std::unique_ptr<ImuReader> reader, const AxesMap& map);
 /// A reader over a log in memory (not owned: `log` must outlive the reader).
 std::unique_ptr<ImuReader> memory_imu_reader(const RawImuLog& log);
 /// Reads a whole log.
